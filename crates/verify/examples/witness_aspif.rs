@@ -1,4 +1,4 @@
-//! Solves an aspif file with the witnesses: `cargo run --release --example solve_aspif --
+//! Solves an aspif file with the witnesses: `cargo run --release -p aspire-verify --example witness_aspif --
 //! FILE [-n N] [--quiet]`. Prints the program's text form (unless `--quiet`), the first
 //! `N` (default all) answer sets of the reference engine with the checker's verdict,
 //! the brute force's answer sets when the program is small, and timings.
@@ -12,7 +12,7 @@ fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let path = args
         .first()
-        .expect("usage: solve_aspif FILE [-n N] [--quiet]");
+        .expect("usage: witness_aspif FILE [-n N] [--quiet]");
     let limit: usize = args
         .iter()
         .position(|a| a == "-n")
