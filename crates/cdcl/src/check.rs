@@ -150,6 +150,9 @@ impl Solver {
         // Weight constraints.
         if self.qhead == a.trail.len() {
             for (i, c) in self.weights.cons.iter().enumerate() {
+                if c.dead {
+                    continue;
+                }
                 let fals: i64 = c
                     .lits
                     .iter()

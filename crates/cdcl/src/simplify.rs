@@ -4,10 +4,11 @@
 //! After new facts at the root (level 0), MiniSat's `simplify` (Eén & Sörensson 2003)
 //! deletes the clauses they satisfy and CaDiCaL's `elim`-free "subsume/strengthen on
 //! units" removes the literals they falsify. This module does both for binary and long
-//! clauses, and rebuilds every weight constraint from its unassigned literals through
-//! `pb.rs`, so that a reified constraint whose reification literal became fixed (the
-//! usual fate of the count bodies of `1 { … } 1` choices, fixed by their integrity
-//! constraints) turns into its plain form, and small cardinality constraints become
+//! clauses, and rebuilds every weight constraint that a new root literal touches from its
+//! unassigned literals through `pb.rs` (the others have none assigned), so that a
+//! reified constraint whose reification literal became fixed (the usual fate of the
+//! count bodies of `1 { … } 1` choices, fixed by their integrity constraints) turns
+//! into its plain form, and small cardinality constraints become
 //! clauses. A translated answer set program shrinks to about what clasp's
 //! preprocessing hands to its search.
 //!
@@ -45,8 +46,9 @@ impl Solver {
             }
             self.simplify_binaries();
             self.simplify_long();
+            let from = self.simplified_trail;
             self.simplified_trail = self.assign.trail.len();
-            if !self.simplify_weights() {
+            if !self.simplify_weights(from) {
                 self.unsat = true;
                 return false;
             }
@@ -126,13 +128,15 @@ impl Solver {
         self.arena.set_garbage(cr);
     }
 
-    /// Rebuilds every weight constraint from its unassigned literals. Returns `false` on
-    /// a conflict at the root.
-    fn simplify_weights(&mut self) -> bool {
-        if self.weights.cons.is_empty() {
+    /// Rebuilds every weight constraint with a literal fixed at the root at trail
+    /// positions `from..` from its unassigned literals. Returns `false` on a conflict at
+    /// the root.
+    fn simplify_weights(&mut self, from: usize) -> bool {
+        if self.weights.live == 0 {
             return true;
         }
-        let old = self.weights.take_all();
+        let fixed: Vec<Lit> = self.assign.trail[from..].to_vec();
+        let old = self.weights.take_touched(&fixed);
         let mut ok = true;
         for (lits, bound) in old {
             let mut k = bound as i128;

@@ -223,7 +223,7 @@ impl Solver {
     }
     /// Number of stored weight constraints.
     pub fn num_weight_constraints(&self) -> usize {
-        self.weights.cons.len()
+        self.weights.live
     }
     /// The current assignment.
     pub fn assignment(&self) -> &Assignment {

@@ -39,6 +39,9 @@ pub(crate) struct WeightConstraint {
     pub(crate) slack: i64,
     /// The literals counted as false so far, in trail order, with their trail positions.
     pub(crate) falsified: Vec<(Lit, u32)>,
+    /// Removed by root simplification (no literals; its occurrences are dropped the
+    /// next time their lists are visited).
+    pub(crate) dead: bool,
 }
 
 /// All weight constraints, their occurrence lists and the undo log.
@@ -50,6 +53,8 @@ pub(crate) struct WeightStore {
     pub(crate) occ: Vec<Vec<(u32, u64)>>,
     /// `(constraint, weight, trail position)` of every slack decrement.
     undo: Vec<(u32, u64, u32)>,
+    /// The number of constraints that are not dead.
+    pub(crate) live: usize,
 }
 
 impl WeightStore {
@@ -73,20 +78,45 @@ impl WeightStore {
             total_slack,
             slack: total_slack,
             falsified: Vec::new(),
+            dead: false,
         });
+        self.live += 1;
         id
     }
 
-    /// Removes every constraint (at the root), returning `(literals, bound)` of each.
-    pub(crate) fn take_all(&mut self) -> Vec<(Vec<(Lit, u64)>, u64)> {
-        for o in &mut self.occ {
-            o.clear();
+    /// Removes (at the root) the constraints with a literal over a variable of `fixed`,
+    /// the literals assigned at the root since the last simplification, returning
+    /// `(literals, bound)` of each, in constraint order. The other constraints have no
+    /// literal assigned at the root (the postcondition of every simplification, and the
+    /// precondition of [`WeightStore::add`]), so they stay as they are: a simplification
+    /// after a few new root facts costs what the constraints they touch cost, not what
+    /// all constraints cost.
+    pub(crate) fn take_touched(&mut self, fixed: &[Lit]) -> Vec<(Vec<(Lit, u64)>, u64)> {
+        let mut touched: Vec<u32> = Vec::new();
+        for &p in fixed {
+            for code in [p.code(), (!p).code()] {
+                touched.extend(self.occ[code].iter().map(|&(c, _)| c));
+            }
         }
+        touched.sort_unstable();
+        touched.dedup();
+        // Root-level slack decrements are never undone, and only touched constraints
+        // have any.
         self.undo.clear();
-        std::mem::take(&mut self.cons)
-            .into_iter()
-            .map(|c| (c.lits, c.bound))
-            .collect()
+        let mut out = Vec::with_capacity(touched.len());
+        for c in touched {
+            let con = &mut self.cons[c as usize];
+            if con.dead {
+                continue;
+            }
+            con.dead = true;
+            con.slack = 0;
+            con.total_slack = 0;
+            con.falsified = Vec::new();
+            self.live -= 1;
+            out.push((std::mem::take(&mut con.lits), con.bound));
+        }
+        out
     }
 
     /// Processes `p` (true, at trail position `pos`) for every constraint it falsifies a
@@ -98,10 +128,15 @@ impl WeightStore {
         assign: &mut Assignment,
     ) -> Result<u64, u32> {
         let mut implied = 0;
-        let occ = std::mem::take(&mut self.occ[p.code()]);
+        let mut occ = std::mem::take(&mut self.occ[p.code()]);
         let mut result = Ok(());
+        let mut saw_dead = false;
         for &(c, a) in &occ {
             let con = &mut self.cons[c as usize];
+            if con.dead {
+                saw_dead = true;
+                continue;
+            }
             con.slack -= a as i64;
             con.falsified.push((!p, pos));
             self.undo.push((c, a, pos));
@@ -132,6 +167,9 @@ impl WeightStore {
             if result.is_err() {
                 break;
             }
+        }
+        if saw_dead {
+            occ.retain(|&(c, _)| !self.cons[c as usize].dead);
         }
         self.occ[p.code()] = occ;
         result.map(|()| implied)
