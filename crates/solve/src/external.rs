@@ -48,7 +48,7 @@ pub(crate) fn can_support(r: &Rule, h: Atom) -> bool {
                 return false;
             }
             // A body with l and not l is false.
-            if lits.iter().any(|&l| lits.contains(&l.negate())) {
+            if has_complementary_pair(lits) {
                 return false;
             }
             // h ; g :- …, g, …: satisfied by g, dropped.
@@ -63,17 +63,27 @@ pub(crate) fn can_support(r: &Rule, h: Atom) -> bool {
                 return true;
             }
             // Merge duplicate literals, then cap weights at the bound.
-            let mut merged: Vec<(AtomLit, i64)> = Vec::new();
-            for w in lits.iter().filter(|w| w.weight > 0) {
-                match merged.iter_mut().find(|m| m.0 == w.lit) {
-                    Some(m) => m.1 += w.weight,
-                    None => merged.push((w.lit, w.weight)),
+            let mut merged: Vec<(AtomLit, i64)> = lits
+                .iter()
+                .filter(|w| w.weight > 0)
+                .map(|w| (w.lit, w.weight))
+                .collect();
+            merged.sort_unstable_by_key(|m| m.0);
+            merged.dedup_by(|later, first| {
+                let same = later.0 == first.0;
+                if same {
+                    first.1 += later.1;
                 }
-            }
+                same
+            });
             for m in &mut merged {
                 m.1 = m.1.min(bound);
             }
-            let weight_of = |l: AtomLit| merged.iter().find(|m| m.0 == l).map_or(0, |m| m.1);
+            let weight_of = |l: AtomLit| {
+                merged
+                    .binary_search_by_key(&l, |m| m.0)
+                    .map_or(0, |i| merged[i].1)
+            };
             let sum: i64 = merged.iter().map(|m| m.1).sum();
             // The best assignment: a complementary pair gives only its larger weight.
             let best = sum
@@ -92,24 +102,41 @@ pub(crate) fn can_support(r: &Rule, h: Atom) -> bool {
             !(disjunctive && r.head.iter().any(|&g| weight_of(g.pos()) > slack))
         }
         Body::Weight { bound, lits } => {
-            // The largest sum without literals over h.
-            let mut free: Vec<(Atom, i64, i64)> = Vec::new();
-            for w in lits.iter().filter(|w| w.lit.atom() != h) {
-                let a = w.lit.atom();
-                let i = match free.iter().position(|f| f.0 == a) {
-                    Some(i) => i,
-                    None => {
-                        free.push((a, 0, 0));
-                        free.len() - 1
+            // The largest sum without literals over h: per atom, the larger of the
+            // total weights of its two signs.
+            let mut free: Vec<(Atom, i64, i64)> = lits
+                .iter()
+                .filter(|w| w.lit.atom() != h)
+                .map(|w| {
+                    if w.lit.is_positive() {
+                        (w.lit.atom(), w.weight, 0)
+                    } else {
+                        (w.lit.atom(), 0, w.weight)
                     }
-                };
-                if w.lit.is_positive() {
-                    free[i].1 += w.weight;
-                } else {
-                    free[i].2 += w.weight;
+                })
+                .collect();
+            free.sort_unstable_by_key(|f| f.0);
+            free.dedup_by(|later, first| {
+                let same = later.0 == first.0;
+                if same {
+                    first.1 += later.1;
+                    first.2 += later.2;
                 }
-            }
+                same
+            });
             free.iter().map(|f| f.1.max(f.2)).sum::<i64>() >= *bound
         }
     }
+}
+
+/// Whether a conjunction contains a literal and its complement (linear scans for short
+/// bodies, a sorted copy for long ones).
+fn has_complementary_pair(lits: &[AtomLit]) -> bool {
+    if lits.len() <= 16 {
+        return lits.iter().any(|&l| lits.contains(&l.negate()));
+    }
+    let mut atoms: Vec<(Atom, bool)> = lits.iter().map(|l| (l.atom(), l.is_positive())).collect();
+    atoms.sort_unstable();
+    atoms.dedup();
+    atoms.windows(2).any(|w| w[0].0 == w[1].0)
 }

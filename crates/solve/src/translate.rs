@@ -170,11 +170,17 @@ impl Solver {
                 _ => {}
             }
             let atom = wl.lit.is_positive().then(|| wl.lit.atom());
-            match terms.iter_mut().find(|t| t.0 == sl) {
-                Some(t) => t.1 += wl.weight,
-                None => terms.push((sl, wl.weight, atom)),
-            }
+            terms.push((sl, wl.weight, atom));
         }
+        // Merge repeated literals (a stable sort keeps the first one's atom).
+        terms.sort_by_key(|t| t.0);
+        terms.dedup_by(|later, first| {
+            let same = later.0 == first.0;
+            if same {
+                first.1 += later.1;
+            }
+            same
+        });
         if bound <= 0 {
             return Some((self.true_lit, BodyDesc::Normal(Vec::new())));
         }
@@ -182,7 +188,6 @@ impl Solver {
         if total < bound {
             return None;
         }
-        terms.sort_unstable_by_key(|t| t.0);
         let key = BodyKey::Weight(bound, terms.iter().map(|t| (t.0, t.1)).collect());
         let desc = BodyDesc::Weight(bound, terms.clone());
         if let Some(&b) = self.bodies.get(&key) {
