@@ -1,35 +1,26 @@
-//! The predicate dependency graph and its strongly connected components.
+//! Dependency graphs and their strongly connected components, in gringo's order.
 //!
-//! Nodes are predicates; a rule `h :- b, not c.` adds the edges `b → h` (positive) and
-//! `c → h` (negative); all head predicates of one rule (a disjunction, a choice) are
-//! made mutually dependent, so they land in one component. Tarjan's algorithm (Tarjan,
-//! "Depth-first search and linear graph algorithms", SIAM J. Comput. 1972) finds the
-//! components; [`Graph::components`] returns them in topological order, dependencies first,
-//! which is the order the grounder instantiates them in (gringo's `Dependency`
-//! analysis, Kaminski & Schaub 2023, section 5).
+//! An edge `u → v` says that `u` depends on `v`. Tarjan's algorithm (Tarjan,
+//! "Depth-first search and linear graph algorithms", SIAM J. Comput. 1972) emits a
+//! component once everything it reaches is emitted, so [`Graph::sccs`] lists the
+//! components dependencies first — the order a grounder instantiates them in.
 //!
-//! A component is *recursive* if an edge stays inside it (a self-loop counts) and
-//! *stratified* if no negative edge stays inside it.
+//! Components that do not depend on each other can come in any order, and which one a
+//! grounder picks decides which literals it can simplify (a `not a` over a component
+//! that is already done is decided, one over a later component is not). aspire follows
+//! gringo's `Graph::tarjan` (`gringo/graph.hh`) to the letter, so that it decides the
+//! same literals: the roots are tried from the *last* node to the first (gringo keeps
+//! its nodes in a list it prepends to), the edges of a node in insertion order, and the
+//! nodes of a component are listed in the order they leave the trail (the root last).
 //!
 //! Invariants: every node is in exactly one component; for an edge `u → v` between
-//! different components, `u`'s component comes first. The order is deterministic: it
-//! depends only on the node numbering and the edge order.
+//! different components, `v`'s component comes first; the result depends only on the
+//! node numbering and the edge order.
 
-/// One component: its nodes (ascending) and how its internal edges look.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Component {
-    /// The nodes, ascending.
-    pub nodes: Vec<u32>,
-    /// Some edge has both ends in the component.
-    pub recursive: bool,
-    /// Some negative edge has both ends in the component.
-    pub unstratified: bool,
-}
-
-/// A directed graph over nodes `0..n` with positive and negative edges.
+/// A directed graph over nodes `0..n`.
 #[derive(Clone, Debug, Default)]
 pub struct Graph {
-    succ: Vec<Vec<(u32, bool)>>,
+    succ: Vec<Vec<u32>>,
 }
 
 impl Graph {
@@ -50,98 +41,72 @@ impl Graph {
         self.succ.is_empty()
     }
 
-    /// Adds the edge `from → to` (`negative` for a dependency through `not`).
-    pub fn add_edge(&mut self, from: u32, to: u32, negative: bool) {
-        self.succ[from as usize].push((to, negative));
+    /// Adds the edge `from → to`: `from` depends on `to`.
+    pub fn add_edge(&mut self, from: u32, to: u32) {
+        self.succ[from as usize].push(to);
     }
 
-    /// The strongly connected components in topological order (see the module doc).
-    pub fn components(&self) -> Vec<Component> {
-        let n = self.succ.len();
+    /// The strongly connected components, dependencies first, in gringo's order (see
+    /// the module doc).
+    pub fn sccs(&self) -> Vec<Vec<u32>> {
+        // `visited`: UNSEEN, DONE (emitted), or the node's (lowered) DFS number.
         const UNSEEN: u32 = u32::MAX;
-        let mut index = vec![UNSEEN; n];
-        let mut low = vec![0u32; n];
-        let mut on_stack = vec![false; n];
+        const DONE: u32 = u32::MAX - 1;
+        let n = self.succ.len();
+        let mut visited = vec![UNSEEN; n];
+        let mut next = vec![0usize; n];
         let mut stack: Vec<u32> = Vec::new();
-        let mut comp_of = vec![u32::MAX; n];
-        let mut comps: Vec<Vec<u32>> = Vec::new();
-        let mut counter = 0u32;
-        // Explicit DFS stack of (node, next successor to visit).
-        let mut dfs: Vec<(u32, usize)> = Vec::new();
-        for root in 0..n as u32 {
-            if index[root as usize] != UNSEEN {
+        let mut trail: Vec<u32> = Vec::new();
+        let mut out = Vec::new();
+        for root in (0..n as u32).rev() {
+            if visited[root as usize] != UNSEEN {
                 continue;
             }
-            dfs.push((root, 0));
-            index[root as usize] = counter;
-            low[root as usize] = counter;
-            counter += 1;
-            stack.push(root);
-            on_stack[root as usize] = true;
-            while let Some(&mut (v, ref mut next)) = dfs.last_mut() {
-                let succ = &self.succ[v as usize];
-                if *next < succ.len() {
-                    let (w, _) = succ[*next];
-                    *next += 1;
-                    if index[w as usize] == UNSEEN {
-                        index[w as usize] = counter;
-                        low[w as usize] = counter;
-                        counter += 1;
-                        stack.push(w);
-                        on_stack[w as usize] = true;
-                        dfs.push((w, 0));
-                    } else if on_stack[w as usize] {
-                        low[v as usize] = low[v as usize].min(index[w as usize]);
+            let mut index = 1u32;
+            let mut push =
+                |x: u32, visited: &mut [u32], stack: &mut Vec<u32>, trail: &mut Vec<u32>| {
+                    index += 1;
+                    visited[x as usize] = index;
+                    stack.push(x);
+                    trail.push(x);
+                };
+            push(root, &mut visited, &mut stack, &mut trail);
+            while let Some(&y) = stack.last() {
+                let edges = &self.succ[y as usize];
+                let yi = y as usize;
+                while next[yi] < edges.len() && visited[edges[next[yi]] as usize] != UNSEEN {
+                    next[yi] += 1;
+                }
+                if next[yi] < edges.len() {
+                    let z = edges[next[yi]];
+                    next[yi] += 1;
+                    push(z, &mut visited, &mut stack, &mut trail);
+                    continue;
+                }
+                stack.pop();
+                let mut root = true;
+                for &z in edges {
+                    let vz = visited[z as usize];
+                    if vz != DONE && vz < visited[yi] {
+                        root = false;
+                        visited[yi] = vz;
                     }
-                } else {
-                    dfs.pop();
-                    if let Some(&(parent, _)) = dfs.last() {
-                        low[parent as usize] = low[parent as usize].min(low[v as usize]);
-                    }
-                    if low[v as usize] == index[v as usize] {
-                        let id = comps.len() as u32;
-                        let mut nodes = Vec::new();
-                        loop {
-                            let w = stack.pop().expect("Tarjan stack holds the component");
-                            on_stack[w as usize] = false;
-                            comp_of[w as usize] = id;
-                            nodes.push(w);
-                            if w == v {
-                                break;
-                            }
+                }
+                if root {
+                    let mut comp = Vec::new();
+                    loop {
+                        let w = trail.pop().expect("the trail holds the component's root");
+                        visited[w as usize] = DONE;
+                        comp.push(w);
+                        if w == y {
+                            break;
                         }
-                        nodes.sort_unstable();
-                        comps.push(nodes);
                     }
+                    out.push(comp);
                 }
             }
         }
-        // Tarjan emits a component after every component reachable from it, i.e. in
-        // reverse topological order of the edges `dependency → dependent`.
-        comps.reverse();
-        let count = comps.len() as u32;
-        comps
-            .into_iter()
-            .map(|nodes| {
-                let id = comp_of[nodes[0] as usize];
-                let mut recursive = false;
-                let mut unstratified = false;
-                for &v in &nodes {
-                    for &(w, neg) in &self.succ[v as usize] {
-                        if comp_of[w as usize] == id {
-                            recursive = true;
-                            unstratified |= neg;
-                        }
-                    }
-                }
-                let _ = count;
-                Component {
-                    nodes,
-                    recursive,
-                    unstratified,
-                }
-            })
-            .collect()
+        out
     }
 }
 
@@ -149,43 +114,48 @@ impl Graph {
 mod tests {
     use super::*;
 
-    fn position(comps: &[Component], node: u32) -> usize {
+    fn position(comps: &[Vec<u32>], node: u32) -> usize {
         comps
             .iter()
-            .position(|c| c.nodes.contains(&node))
+            .position(|c| c.contains(&node))
             .expect("every node is in a component")
     }
 
     #[test]
     fn chain_is_ordered_dependencies_first() {
-        // 2 → 1 → 0
+        // 0 depends on 1, 1 on 2.
         let mut g = Graph::new(3);
-        g.add_edge(2, 1, false);
-        g.add_edge(1, 0, false);
-        let c = g.components();
-        assert_eq!(c.len(), 3);
-        assert!(position(&c, 2) < position(&c, 1));
-        assert!(position(&c, 1) < position(&c, 0));
-        assert!(c.iter().all(|c| !c.recursive));
+        g.add_edge(0, 1);
+        g.add_edge(1, 2);
+        let c = g.sccs();
+        assert_eq!(c, vec![vec![2], vec![1], vec![0]]);
     }
 
     #[test]
-    fn cycles_and_negation() {
-        // 0 ⇄ 1 (negative 1 → 0), 2 self-loop, 1 → 3.
+    fn cycles_are_one_component() {
+        // 0 ⇄ 1, 2 self-loop, 3 depends on 1.
         let mut g = Graph::new(4);
-        g.add_edge(0, 1, false);
-        g.add_edge(1, 0, true);
-        g.add_edge(2, 2, false);
-        g.add_edge(1, 3, false);
-        let c = g.components();
-        let c01 = &c[position(&c, 0)];
-        assert_eq!(c01.nodes, vec![0, 1]);
-        assert!(c01.recursive && c01.unstratified);
-        let c2 = &c[position(&c, 2)];
-        assert!(c2.recursive && !c2.unstratified);
+        g.add_edge(0, 1);
+        g.add_edge(1, 0);
+        g.add_edge(2, 2);
+        g.add_edge(3, 1);
+        let c = g.sccs();
+        let mut c01 = c[position(&c, 0)].clone();
+        c01.sort_unstable();
+        assert_eq!(c01, vec![0, 1]);
         assert!(position(&c, 0) < position(&c, 3));
-        let c3 = &c[position(&c, 3)];
-        assert!(!c3.recursive);
+        assert_eq!(c.len(), 3);
+    }
+
+    #[test]
+    fn independent_nodes_come_last_first_as_in_gringo() {
+        // No edges: roots are tried from the last node, each is its own component.
+        let g = Graph::new(3);
+        assert_eq!(g.sccs(), vec![vec![2], vec![1], vec![0]]);
+        // 2 depends on 0: visiting 2 first emits 0, then 2, then 1.
+        let mut g = Graph::new(3);
+        g.add_edge(2, 0);
+        assert_eq!(g.sccs(), vec![vec![0], vec![2], vec![1]]);
     }
 
     #[test]
@@ -193,10 +163,10 @@ mod tests {
         let n = 200_000u32;
         let mut g = Graph::new(n as usize);
         for i in 0..n - 1 {
-            g.add_edge(i, i + 1, false);
+            g.add_edge(i + 1, i);
         }
-        let c = g.components();
+        let c = g.sccs();
         assert_eq!(c.len(), n as usize);
-        assert_eq!(c[0].nodes, vec![0]);
+        assert_eq!(c[0], vec![0]);
     }
 }

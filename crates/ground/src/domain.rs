@@ -250,13 +250,19 @@ impl Domain {
             .map(|&i| r.numbers[i as usize])
     }
 
-    /// The numbers of the atoms that were reserved and never derived (in reservation
-    /// order).
-    pub fn underived(&self) -> Vec<Atom> {
+    /// The atoms that were reserved and never derived so far, with their numbers (in
+    /// reservation order).
+    pub fn underived(&self) -> Vec<(Atom, Vec<Symbol>)> {
         let r = self.reserved.borrow();
         let mut live: Vec<u32> = r.table.iter().copied().collect();
         live.sort_unstable();
-        live.into_iter().map(|i| r.numbers[i as usize]).collect()
+        let arity = self.arity;
+        live.into_iter()
+            .map(|i| {
+                let i = i as usize;
+                (r.numbers[i], r.args[i * arity..(i + 1) * arity].to_vec())
+            })
+            .collect()
     }
 
     /// The index on `positions`, created (empty) if it does not exist yet.

@@ -34,11 +34,13 @@ use aspire_base::{Diagnostic, Diagnostics, HashSet, IndexVec, Span};
 use aspire_program::{Symbol, SymbolTable};
 use aspire_syntax::ast::Sign;
 
-/// A component: its predicates and the rules defining them (indices into the call's
-/// rules).
+/// A unit of instantiation (see [`crate::order`]): the predicates that are open while
+/// it runs and its rules (indices into the call's rules).
 #[derive(Clone, Debug, Default)]
 pub struct Component {
-    /// The predicates.
+    /// The predicates whose domains are not complete while it runs: those with heads in
+    /// this unit or a later unit of its negative component (`not a` over them reserves
+    /// `a` and stays unless `a` is a fact).
     pub preds: Vec<PredId>,
     /// The rules, in input order.
     pub rules: Vec<usize>,
@@ -108,7 +110,6 @@ impl RuleState {
 /// Instantiates the rules of `comp` to a fixpoint; `open` marks the predicates of the
 /// component (their domains are not complete while it runs).
 pub fn component(ctx: &mut Ctx<'_>, comp: &Component, rules: &[ir::Rule], open: &mut Vec<bool>) {
-    let first_rule = ctx.emitter.program.rules.len();
     // Aggregates, conditions and disjunctions over the component's own predicates are
     // split into accumulating rules (see `crate::recursive`).
     let mut local: Vec<ir::Rule> = Vec::with_capacity(comp.rules.len());
@@ -215,8 +216,6 @@ pub fn component(ctx: &mut Ctx<'_>, comp: &Component, rules: &[ir::Rule], open: 
             break;
         }
     }
-    // Atoms that stayed underived are false: simplify what the component emitted.
-    crate::simplify::component(ctx.emitter, ctx.domains, &comp.preds, first_rule);
     if !recs.is_empty() {
         recursive::finish(
             &mut recs,

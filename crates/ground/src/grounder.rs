@@ -5,9 +5,9 @@
 //!
 //! 1. rewrites and lowers the parts' statements ([`crate::rewrite`]) and checks safety
 //!    ([`crate::safety`]); errors stop the call;
-//! 2. builds the predicate dependency graph ([`crate::depgraph`]) and instantiates its
-//!    components in topological order ([`crate::fixpoint`]), so that a component's
-//!    lower components are complete — a stratified program becomes facts;
+//! 2. orders the rules by gringo's dependency analysis ([`crate::order`]) and
+//!    instantiates its units one after the other ([`crate::fixpoint`]), so that what a
+//!    unit depends on is complete — a stratified program becomes facts;
 //! 3. instantiates the statements without heads (integrity constraints, `#minimize`,
 //!    `#show t`, `#project`, `#heuristic`, `#edge`) over the complete domains;
 //! 4. adds the implicit constraints of classical negation and the output table, and
@@ -21,7 +21,6 @@
 //! Determinism: everything that reaches the output is produced in input order,
 //! component order or domain order; hash maps are only looked up.
 
-use crate::depgraph::Graph;
 use crate::domain::Domain;
 use crate::emit::Emitter;
 use crate::fixpoint::{self, Component};
@@ -409,7 +408,7 @@ impl Grounder {
         }
 
         // 2. Components in topological order, then 3. the statements without heads.
-        let (components, headless) = self.components(&rules);
+        let (components, headless) = crate::order::components(&rules, symbols);
         let mut ctx = fixpoint::Ctx {
             domains: &mut self.domains,
             emitter: &mut self.emitter,
@@ -563,99 +562,6 @@ impl Grounder {
                     }
                 }
             }
-        }
-    }
-
-    /// The components (with their rules) in topological order, and the rules without
-    /// heads.
-    fn components(&self, rules: &[ir::Rule]) -> (Vec<Component>, Vec<usize>) {
-        let n = self.preds.len();
-        let mut g = Graph::new(n);
-        let mut headless = Vec::new();
-        for (i, r) in rules.iter().enumerate() {
-            let mut heads: Vec<PredId> = Vec::new();
-            r.head.for_each_defined(&mut |a| {
-                if !heads.contains(&a.pred) {
-                    heads.push(a.pred);
-                }
-            });
-            if heads.is_empty() {
-                headless.push(i);
-                continue;
-            }
-            let mut body: Vec<(PredId, bool)> = Vec::new();
-            collect_preds(&r.body, false, &mut body);
-            if let Head::Disjunction(es) = &r.head {
-                for e in es {
-                    collect_preds(&e.cond, false, &mut body);
-                    for (sign, a) in &e.lits {
-                        if *sign != ast::Sign::Pos {
-                            body.push((a.pred, true));
-                        }
-                    }
-                }
-            }
-            for &h in &heads {
-                for &(b, neg) in &body {
-                    g.add_edge(b.raw(), h.raw(), neg);
-                }
-            }
-            for w in heads.windows(2) {
-                g.add_edge(w[0].raw(), w[1].raw(), false);
-            }
-            if heads.len() > 1 {
-                g.add_edge(heads[heads.len() - 1].raw(), heads[0].raw(), false);
-            }
-        }
-        let comps = g.components();
-        let mut comp_of = vec![0usize; n];
-        for (ci, c) in comps.iter().enumerate() {
-            for &v in &c.nodes {
-                comp_of[v as usize] = ci;
-            }
-        }
-        let mut out: Vec<Component> = comps
-            .iter()
-            .map(|c| Component {
-                preds: c.nodes.iter().map(|&v| PredId::from_raw(v)).collect(),
-                rules: Vec::new(),
-            })
-            .collect();
-        for (i, r) in rules.iter().enumerate() {
-            let mut first = None;
-            r.head.for_each_defined(&mut |a| {
-                first.get_or_insert(a.pred);
-            });
-            if let Some(p) = first {
-                out[comp_of[p.raw() as usize]].rules.push(i);
-            }
-        }
-        out.retain(|c| !c.rules.is_empty());
-        (out, headless)
-    }
-}
-
-/// The predicates of `lits` (recursively), with whether the occurrence is negative or
-/// inside an aggregate or condition (non-monotone for stratification).
-fn collect_preds(lits: &[Lit], nested: bool, out: &mut Vec<(PredId, bool)>) {
-    for l in lits {
-        match l {
-            Lit::Atom { sign, atom, .. } => {
-                out.push((atom.pred, nested || *sign != ast::Sign::Pos))
-            }
-            Lit::Agg(a) => {
-                for e in &a.elems {
-                    collect_preds(&e.cond, true, out);
-                }
-            }
-            Lit::Cond(c) => {
-                for (l, ext) in &c.alts {
-                    collect_preds(std::slice::from_ref(l), true, out);
-                    collect_preds(ext, true, out);
-                }
-                collect_preds(&c.cond, true, out);
-            }
-            _ => {}
         }
     }
 }

@@ -7,7 +7,8 @@
 //!    (variables, intervals, anonymous variables, folding, weak constraints), and
 //!    projection of singleton variables; plain facts bypass all this ([`facts`]);
 //! 2. [`safety`]: every variable bound, or an error naming every unsafe one;
-//! 3. [`depgraph`]: predicate dependency graph, Tarjan SCCs in topological order;
+//! 3. [`order`]: gringo's dependency analysis over rules (heads unified with body
+//!    atoms), Tarjan SCCs ([`depgraph`]) in topological order, split by positive edges;
 //! 4. [`fixpoint`]: semi-naive instantiation per component, over [`domain`]s with
 //!    [`index`]es, planned by [`plan`] and executed by [`instantiate`]; heads in
 //!    [`head`], buffered in [`pending`]; terms evaluated by [`eval`], matched by
@@ -50,6 +51,7 @@ pub mod index;
 pub mod instantiate;
 pub mod ir;
 pub mod nonmonotone;
+pub mod order;
 pub mod output;
 pub mod pattern;
 pub mod pending;
@@ -57,7 +59,6 @@ pub mod plan;
 pub mod recursive;
 pub mod rewrite;
 pub mod safety;
-pub mod simplify;
 pub mod stats;
 
 #[cfg(test)]

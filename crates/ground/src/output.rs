@@ -22,7 +22,7 @@ impl Grounder {
     pub(crate) fn finish(
         &mut self,
         starts: &IndexVec<PredId, u32>,
-        _atoms_before: u32,
+        atoms_before: u32,
         symbols: &mut SymbolTable,
     ) {
         // Pseudo-predicates created during this call start empty.
@@ -117,6 +117,14 @@ impl Grounder {
                 for pos in starts[p]..self.domains[p].len() {
                     if let Some(a) = self.domains[p].number(pos) {
                         names.push((a, self.atom_symbol(p, pos, symbols)));
+                    }
+                }
+                // Atoms that a recursive `not` reserved in this call and nothing
+                // derived (gringo prints them by name in `not q(a,b)`).
+                let sig = self.domains[p].sig;
+                for (a, args) in self.domains[p].underived() {
+                    if a.get() > atoms_before {
+                        names.push((a, symbols.function(sig.name, &args, sig.negated)));
                     }
                 }
             }
