@@ -11,7 +11,7 @@ pub mod loader;
 mod models;
 mod solving;
 
-pub use aspire_ground::Part;
+pub use aspire_ground::{Config as GroundConfig, Part};
 pub use aspire_program::{
     Atom, AtomLit, ExternalValue, GroundProgram, Symbol, SymbolRef, SymbolTable,
 };

@@ -52,6 +52,10 @@ pub struct Config {
     /// round re-joins everything (naive evaluation: slower, emits repeated rules; kept
     /// as a test oracle for the semi-naive machinery). [default: true]
     pub semi_naive: bool,
+    /// Do not ground rules whose head atoms nothing observes (no body, no `#show`, no
+    /// other statement reads them; see [`crate::unused`]). Sound for one-shot grounding
+    /// only; gringo keeps such rules. [default: false]
+    pub drop_unused: bool,
 }
 
 impl Default for Config {
@@ -62,6 +66,7 @@ impl Default for Config {
             emit_all_facts: false,
             atom_names: true,
             semi_naive: true,
+            drop_unused: false,
         }
     }
 }
@@ -405,6 +410,20 @@ impl Grounder {
         }
         if self.config.warn_atom_undefined {
             self.report_undefined_atoms(&rules, symbols, diags);
+        }
+
+        if self.config.drop_unused {
+            let drop = crate::unused::droppable(
+                &rules,
+                &self.preds.sigs,
+                &self.show_sigs,
+                self.show_nothing,
+            );
+            let mut i = 0;
+            rules.retain(|_| {
+                i += 1;
+                !drop[i - 1]
+            });
         }
 
         // 2. Components in topological order, then 3. the statements without heads.

@@ -6,7 +6,8 @@
 //! 1. [`rewrite`]: constants, CR-rules, pools, heads, lowering to [`ir`] rules
 //!    (variables, intervals, anonymous variables, folding, weak constraints), and
 //!    projection of singleton variables; plain facts bypass all this ([`facts`]);
-//! 2. [`safety`]: every variable bound, or an error naming every unsafe one;
+//! 2. [`safety`]: every variable bound, or an error naming every unsafe one; with
+//!    [`Config::drop_unused`], [`unused`] drops the rules nothing observes;
 //! 3. [`order`]: gringo's dependency analysis over rules (heads unified with body
 //!    atoms), Tarjan SCCs ([`depgraph`]) in topological order, split by positive edges;
 //! 4. [`fixpoint`]: semi-naive instantiation per component, over [`domain`]s with
@@ -60,6 +61,7 @@ pub mod recursive;
 pub mod rewrite;
 pub mod safety;
 pub mod stats;
+pub mod unused;
 
 #[cfg(test)]
 mod testutil;
