@@ -66,6 +66,12 @@ pub fn decide(
             ("max_len".into(), max_len.to_string()),
             ("max_name".into(), max_name.to_string()),
         ],
+        // One-shot: rules whose atoms nothing reads are not grounded (rule 41's count,
+        // quadratic in the history, is such a report; see aspire_ground's `unused`).
+        ground: aspire_engine::GroundConfig {
+            drop_unused: true,
+            ..aspire_engine::GroundConfig::default()
+        },
         ..Options::default()
     };
     let mut ctl = Control::with_symbols(options, knowledge.mind_symbols.clone());

@@ -1,12 +1,16 @@
 //! Incremental reasoning (one cumulative engine session per run, `session.rs`) must
 //! behave like one-shot reasoning (the whole program grounded at every step): the same
-//! actions, results, plans, outcome and final state at every step of the six scenarios
-//! and of a small corridor world.
+//! actions, results, plans, outcome and final state at every step of the six scenarios,
+//! and an equally good run in a small corridor world.
 //!
-//! Known difference (open): at some steps the two modes report different diagnoses
-//! and beliefs (scenario 2, step 3; the corridor, step 4); they are printed, not
-//! asserted, until it is known whether these are ties between optimal answer sets or
-//! a difference of the ground programs.
+//! Ties: the two modes ground different (equivalent) programs, so where several answer
+//! sets are optimal they may pick different ones. Diagnoses differ so at a few steps
+//! (scenario 2 step 3: `exo_move(book1,kitchen)` at step 1 or at step 2, both cost 1,
+//! both consistent with what the robot saw; checked by enumerating the optimal answer
+//! sets of the one-shot program of that step with `--opt-mode=optN`, by aspire and by
+//! clingo on aspire's aspif), and in the corridor the two books can be carried in
+//! either order by plans of the same length. So diagnoses are compared by size, and
+//! the corridor run by its outcome, its length and the length of each plan.
 
 use aspire_agent::corridor::Corridor;
 use aspire_agent::session::Config;
@@ -27,10 +31,15 @@ fn same(a: &Trace, b: &Trace, what: &str) {
         assert_eq!(x.actor, y.actor, "{what}, step {k}: actor");
         assert_eq!(x.action, y.action, "{what}, step {k}: action");
         assert_eq!(x.happened, y.happened, "{what}, step {k}: happened");
+        assert_eq!(
+            x.diagnosis.len(),
+            y.diagnosis.len(),
+            "{what}, step {k}: size of the diagnosis"
+        );
         if x.diagnosis != y.diagnosis || x.beliefs != y.beliefs {
             eprintln!(
-                "{what}, step {k}: one-shot diagnosis {:?} beliefs {:?}; incremental \
-                 diagnosis {:?} beliefs {:?}",
+                "{what}, step {k} (a tie): one-shot diagnosis {:?} beliefs {:?}; \
+                 incremental diagnosis {:?} beliefs {:?}",
                 x.diagnosis, x.beliefs, y.diagnosis, y.beliefs
             );
         }
@@ -68,5 +77,23 @@ fn a_corridor_incrementally() {
         .expect("one-shot run");
     let b = run_text_with_domain_and("c.toml", &text, c.domain(), &config(true, 0))
         .expect("incremental run");
-    same(&a, &b, "corridor R=4 B=2 max_len=10");
+    equally_good(&a, &b, "corridor R=4 B=2 max_len=10");
+}
+
+/// Compares two runs that may break ties differently: the same outcome, number of
+/// steps, actors, and plan length at each step.
+fn equally_good(a: &Trace, b: &Trace, what: &str) {
+    assert_eq!(a.steps.len(), b.steps.len(), "{what}: number of steps");
+    for (x, y) in a.steps.iter().zip(&b.steps) {
+        let k = x.step;
+        assert_eq!(x.actor, y.actor, "{what}, step {k}: actor");
+        assert_eq!(x.plan.len(), y.plan.len(), "{what}, step {k}: plan length");
+        assert_eq!(
+            x.diagnosis.len(),
+            y.diagnosis.len(),
+            "{what}, step {k}: size of the diagnosis"
+        );
+    }
+    assert_eq!(a.outcome, b.outcome, "{what}: outcome");
+    assert!(a.goal_reached && b.goal_reached, "{what}: goal reached");
 }
