@@ -90,7 +90,19 @@ explanation(diagnosis,I) :- current_step(I), explaining(I).
 % up a reachable goal (NOTES.md, gaps). A candidate is only made when no activity for
 % its goal is in progress, so in this AIA the restricted rule never fires; it states the
 % intent.
-different_component(AN,AN1) :- activity_component(AN,K,AA), activity_component(AN1,K,AA1), AA != AA1.
+% The document's rule, `different_component(AN,AN1) :- activity_component(AN,K,AA),
+% activity_component(AN1,K,AA1), AA != AA1.`, grounds one rule per pair of possible
+% components of every pair of activities at every position (names² × max_len ×
+% actions²: 40 thousand of the 110 thousand ground rules of a step in a corridor of 10
+% rooms and 4 books). The four rules below derive the same different_component/2 atoms
+% in every answer set: two activities with components at K differ there unless each
+% has exactly one component at K and it is the same one. They ground names² × max_len ×
+% actions rules.
+component_at(AN,K) :- activity_component(AN,K,AA).
+single_component_at(AN,K) :- component_at(AN,K), #count{ AA : activity_component(AN,K,AA) } = 1.
+same_single_component(AN,AN1,K) :- activity_component(AN,K,AA), activity_component(AN1,K,AA),
+    single_component_at(AN,K), single_component_at(AN1,K).
+different_component(AN,AN1) :- component_at(AN,K), component_at(AN1,K), not same_single_component(AN,AN1,K).
 identical_components(AN,AN1) :- activity_length(AN,L), activity_length(AN1,L), not different_component(AN,AN1).
 identical_activities(AN,AN1) :- activity_goal(AN,G), activity_goal(AN1,G), identical_components(AN,AN1).
 :- identical_activities(AN,AN1), AN != AN1, current_step(I), holds(active_activity(AN),I),
@@ -178,9 +190,11 @@ r62(PAA,I1): occurs(PAA,I1) :+ current_step(I), explanation(_,I), no_activity_fo
 activity_component(AN,I1-I,PAA) :- current_step(I), explanation(_,I), I < I1, no_activity_for_goal(G,I),
     candidate(AN,I), occurs(start(AN),I), occurs(PAA,I1), physical_agent_action(PAA).
 
-% (64)
+% (64) At most one component per position. The document's form, with two
+% activity_component/3 literals and PAA1 != PAA2, grounds every ordered pair of
+% possible components (max_len × actions²); the count is the same constraint.
 :- current_step(I), explanation(_,I), no_activity_for_goal(G,I), candidate(AN,I),
-    activity_component(AN,K,PAA1), activity_component(AN,K,PAA2), PAA1 != PAA2.
+    component_at(AN,K), #count{ PAA : activity_component(AN,K,PAA) } > 1.
 
 % (65)
 has_component(AN,K) :- current_step(I), explanation(_,I), no_activity_for_goal(G,I), candidate(AN,I),

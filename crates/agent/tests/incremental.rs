@@ -97,3 +97,27 @@ fn equally_good(a: &Trace, b: &Trace, what: &str) {
     assert_eq!(a.outcome, b.outcome, "{what}: outcome");
     assert!(a.goal_reached && b.goal_reached, "{what}: goal reached");
 }
+
+/// The robot's mind splits into parts (otherwise "incremental" runs would silently be
+/// one-shot and the tests above would compare one-shot with itself).
+#[test]
+fn the_robot_mind_splits_into_parts() {
+    let mut sources = aspire_base::SourceMap::new();
+    let file = sources.add("s.toml", aspire_agent::BUILTIN_SCENARIOS[0].1.to_string());
+    let mut diags = aspire_base::Diagnostics::new();
+    let scenario = aspire_agent::scenario::parse_scenario(
+        &sources,
+        file,
+        std::path::Path::new("."),
+        &mut diags,
+    )
+    .expect("the built-in scenario parses");
+    let knowledge =
+        aspire_agent::domain::compile(&scenario, &mut sources).expect("the robot compiles");
+    let split = aspire_agent::parts::split(
+        &knowledge.mind,
+        knowledge.aia_start,
+        &knowledge.mind_symbols,
+    );
+    assert!(split.is_ok(), "{:?}", split.err());
+}
