@@ -10,9 +10,10 @@
 //! program solved twice reports the same models in the same order.
 
 use aspire_tests::{
-    Invocation, aspire_binary, binary_report, check, clingo_available, clingo_report, corpus_dir,
-    lp_files, report_of_run, run_engine,
+    Invocation, Report, Shape, aspire_binary, binary_report, check, clingo_available,
+    clingo_report, corpus_dir, lp_files, report_of_run, run_engine,
 };
+use std::path::Path;
 
 /// Declares the cases: one snapshot test each, and the table the other tests iterate.
 macro_rules! corpus {
@@ -153,6 +154,24 @@ fn solving_twice_is_identical() {
     }
 }
 
+/// Whether `ours` differs from clingo's report `theirs` only in which optimum it ends
+/// with: in `--opt-mode=opt` the last model is whichever optimum the search reaches, and
+/// with several optima each is right. True when the result and the optimum agree and
+/// every reported model is one of clingo's optimal models (`--opt-mode=optN`).
+fn another_optimum(path: &Path, args: &str, ours: &Report, theirs: &Report) -> bool {
+    if ours.shape != Shape::Optimum
+        || args.contains("--opt-mode")
+        || ours.result != theirs.result
+        || ours.costs != theirs.costs
+    {
+        return false;
+    }
+    match clingo_report(path, &format!("{args} --opt-mode=optN")) {
+        Ok(all) => ours.models.iter().all(|m| all.models.contains(m)),
+        Err(_) => false,
+    }
+}
+
 #[test]
 fn clingo_agrees() {
     if !clingo_available() {
@@ -172,6 +191,7 @@ fn clingo_agrees() {
         };
         match clingo_report(&path, args) {
             Ok(theirs) if theirs == ours => {}
+            Ok(theirs) if another_optimum(&path, args, &ours, &theirs) => {}
             Ok(theirs) => failures.push(format!(
                 "{name} ({file} {args}):\n--- aspire\n{ours}--- clingo\n{theirs}"
             )),

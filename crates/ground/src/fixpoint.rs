@@ -44,6 +44,17 @@ pub struct Component {
     pub preds: Vec<PredId>,
     /// The rules, in input order.
     pub rules: Vec<usize>,
+    /// Per rule (parallel to `rules`, or empty): the predicates of `preds` that it reads
+    /// as complete, because none of its occurrences over them unifies with a head of
+    /// this unit or a later one (gringo's stratified occurrences).
+    pub closed: Vec<Vec<PredId>>,
+}
+
+/// Marks `preds` in `open` as `value`.
+fn set_open(open: &mut [bool], preds: &[PredId], value: bool) {
+    for p in preds {
+        open[p.raw() as usize] = value;
+    }
 }
 
 /// The grounder state a component evaluation works on.
@@ -113,27 +124,34 @@ pub fn component(ctx: &mut Ctx<'_>, comp: &Component, rules: &[ir::Rule], open: 
     // Aggregates, conditions and disjunctions over the component's own predicates are
     // split into accumulating rules (see `crate::recursive`).
     let mut local: Vec<ir::Rule> = Vec::with_capacity(comp.rules.len());
+    // The predicates each local rule reads as complete (those of its original rule).
+    let mut local_closed: Vec<&[PredId]> = Vec::with_capacity(comp.rules.len());
     let mut recs: Vec<Rec> = Vec::new();
-    for &i in &comp.rules {
+    for (k, &i) in comp.rules.iter().enumerate() {
         let rule = &rules[i];
+        let closed: &[PredId] = comp.closed.get(k).map_or(&[], Vec::as_slice);
+        set_open(open, closed, false);
         if !recursive::needs_split(rule, open) {
             local.push(rule.clone());
-            continue;
+        } else {
+            let snapshot = open.clone();
+            let mut tables = Tables {
+                preds: ctx.preds,
+                domains: ctx.domains,
+                open,
+                symbols: ctx.symbols,
+            };
+            if let Err(span) = recursive::split(rule, &snapshot, &mut tables, &mut recs, &mut local)
+            {
+                ctx.diags.push(Diagnostic::error(
+                    span,
+                    "unsupported: a recursive aggregate whose global variables are bound \
+                     only by other aggregates",
+                ));
+            }
         }
-        let snapshot = open.clone();
-        let mut tables = Tables {
-            preds: ctx.preds,
-            domains: ctx.domains,
-            open,
-            symbols: ctx.symbols,
-        };
-        if let Err(span) = recursive::split(rule, &snapshot, &mut tables, &mut recs, &mut local) {
-            ctx.diags.push(Diagnostic::error(
-                span,
-                "unsupported: a recursive aggregate whose global variables are bound \
-                 only by other aggregates",
-            ));
-        }
+        set_open(open, closed, true);
+        local_closed.resize(local.len(), closed);
     }
     let mut states: Vec<RuleState> = local
         .iter()
@@ -145,6 +163,8 @@ pub fn component(ctx: &mut Ctx<'_>, comp: &Component, rules: &[ir::Rule], open: 
         let mut grew = false;
         for st in &mut states {
             let rule = &local[st.rule];
+            let closed = local_closed[st.rule];
+            set_open(open, closed, false);
             if st.slot_preds.is_empty() {
                 if !st.done {
                     evaluate(ctx, rule, st, Vec::new(), open, &recs, &mut pending);
@@ -164,6 +184,7 @@ pub fn component(ctx: &mut Ctx<'_>, comp: &Component, rules: &[ir::Rule], open: 
                         evaluate(ctx, rule, st, ranges, open, &recs, &mut pending);
                         st.seen = now;
                     }
+                    set_open(open, closed, true);
                     if !pending.is_empty() {
                         grew |= pending.flush(ctx.domains, ctx.emitter);
                         if !recs.is_empty() {
@@ -196,6 +217,7 @@ pub fn component(ctx: &mut Ctx<'_>, comp: &Component, rules: &[ir::Rule], open: 
                 }
                 st.seen = now;
             }
+            set_open(open, closed, true);
             if !pending.is_empty() {
                 grew |= pending.flush(ctx.domains, ctx.emitter);
                 if !recs.is_empty() {

@@ -458,6 +458,7 @@ impl Grounder {
         let last = Component {
             preds: Vec::new(),
             rules: headless,
+            closed: Vec::new(),
         };
         fixpoint::component(&mut ctx, &last, &rules, &mut open);
         let fixpoint::Ctx {

@@ -99,8 +99,12 @@ pub fn components(rules: &[ir::Rule], symbols: &SymbolTable) -> (Vec<Component>,
     // Each node's dependencies: per body occurrence in order, the nodes whose heads
     // unify with it in node order, with whether the occurrence is negative (gringo's
     // edge order). The definers are computed once per distinct occurrence shape.
-    let mut memo: HashMap<(PredId, Vec<Term>), Vec<u32>> = HashMap::default();
+    let mut memo: HashMap<(PredId, Vec<Term>), usize> = HashMap::default();
+    let mut def_lists: Vec<Vec<u32>> = Vec::new();
     let mut deps: Vec<Vec<(u32, bool)>> = vec![Vec::new(); nodes.len()];
+    // Each node's occurrences: the predicate and its definers (an index into
+    // `def_lists`).
+    let mut occ_of: Vec<Vec<(PredId, usize)>> = vec![Vec::new(); nodes.len()];
     for (n, group) in nodes.iter().enumerate() {
         let mut occs: Vec<(&ir::AtomPat, bool)> = Vec::new();
         for &i in group {
@@ -112,7 +116,7 @@ pub fn components(rules: &[ir::Rule], symbols: &SymbolTable) -> (Vec<Component>,
                 continue;
             };
             let shape = canonical(&atom.args);
-            let definers = memo.entry((atom.pred, shape)).or_insert_with_key(|(_, s)| {
+            let k = *memo.entry((atom.pred, shape)).or_insert_with_key(|(_, s)| {
                 let mut out = Vec::new();
                 for (h, ns) in list {
                     if unify(h, s, symbols) {
@@ -121,9 +125,11 @@ pub fn components(rules: &[ir::Rule], symbols: &SymbolTable) -> (Vec<Component>,
                 }
                 out.sort_unstable();
                 out.dedup();
-                out
+                def_lists.push(out);
+                def_lists.len() - 1
             });
-            deps[n].extend(definers.iter().map(|&d| (d, negative)));
+            deps[n].extend(def_lists[k].iter().map(|&d| (d, negative)));
+            occ_of[n].push((atom.pred, k));
         }
     }
     let mut g = Graph::new(nodes.len());
@@ -158,6 +164,12 @@ pub fn components(rules: &[ir::Rule], symbols: &SymbolTable) -> (Vec<Component>,
             .into_iter()
             .map(|u| u.into_iter().map(|k| scc[k as usize]).collect())
             .collect();
+        let mut unit_of: HashMap<u32, usize> = HashMap::default();
+        for (k, u) in units.iter().enumerate() {
+            for &n in u {
+                unit_of.insert(n, k);
+            }
+        }
         let unit_preds: Vec<Vec<PredId>> = units
             .iter()
             .map(|u| {
@@ -182,14 +194,34 @@ pub fn components(rules: &[ir::Rule], symbols: &SymbolTable) -> (Vec<Component>,
                     preds.push(p);
                 }
             }
-            let mut unit_rules: Vec<usize> = u
-                .iter()
-                .flat_map(|&n| nodes[n as usize].iter().copied())
-                .collect();
-            unit_rules.sort_unstable();
+            // A node reads an open predicate as complete when none of its occurrences
+            // over it is recursive (defined in this unit or a later one).
+            let mut unit_rules: Vec<(usize, Vec<PredId>)> = Vec::new();
+            for &n in u {
+                let recursive: Vec<PredId> = occ_of[n as usize]
+                    .iter()
+                    .filter(|&&(_, d)| {
+                        def_lists[d]
+                            .iter()
+                            .any(|e| unit_of.get(e).is_some_and(|&ke| ke >= k))
+                    })
+                    .map(|&(p, _)| p)
+                    .collect();
+                let closed: Vec<PredId> = preds
+                    .iter()
+                    .copied()
+                    .filter(|p| !recursive.contains(p))
+                    .collect();
+                for &i in &nodes[n as usize] {
+                    unit_rules.push((i, closed.clone()));
+                }
+            }
+            unit_rules.sort_unstable_by_key(|&(i, _)| i);
+            let (rules, closed) = unit_rules.into_iter().unzip();
             out.push(Component {
                 preds,
-                rules: unit_rules,
+                rules,
+                closed,
             });
         }
     }

@@ -238,19 +238,26 @@ fn defined(t: &Term, name: &str, strings: &mut Strings) -> BodyLiteral {
 }
 
 /// Whether the count of the choice `s` can never meet its bounds, judged without
-/// grounding: every element is unconditional, so at most `n` = the number of elements
-/// atoms are chosen, and the integer bounds leave no count in `0..=n`
-/// (`2 { s } :- B.`, `{ a; b } -1.`, `3 { a; b } 1.`). Other bounds are left to the
-/// grounder.
-fn never_holds(s: &SetAggregate) -> bool {
+/// grounding: every element is unconditional, so at most `n` = the number of distinct
+/// elements atoms are chosen (`{ s; s }` counts `s` once, as gringo's element set), and
+/// the integer bounds leave no count in `0..=n` (`2 { s } :- B.`, `2 { s; s } 4.`,
+/// `{ a; b } -1.`, `3 { a; b } 1.`). Other bounds are left to the grounder.
+fn never_holds(s: &SetAggregate, strings: &Strings) -> bool {
     if s.elements.iter().any(|e| !e.condition.is_empty()) {
         return false;
     }
+    let mut distinct: Vec<String> = s
+        .elements
+        .iter()
+        .map(|e| aspire_syntax::print::display(e, strings).to_string())
+        .collect();
+    distinct.sort_unstable();
+    distinct.dedup();
     let int = |g: &Guard| match g.term.kind {
         TermKind::Int(v) => Some(v as i64),
         _ => None,
     };
-    let n = s.elements.len() as i64;
+    let n = distinct.len() as i64;
     let (mut lo, mut hi) = (0i64, n);
     if let Some(g) = &s.left {
         let Some(v) = int(g) else { return false };
@@ -497,7 +504,7 @@ pub fn rule(r: Rule, strings: &mut Strings, diags: &mut Diagnostics) -> Vec<Rule
             // atoms underivable): its rule gets the body literal `#false` (so that its
             // atoms still count as occurring in a head, as in clingo), and the
             // constraint is `:- B.`
-            let never = never_holds(&s);
+            let never = never_holds(&s, strings);
             if !plain.is_empty() {
                 let mut body = r.body.clone();
                 if never {
@@ -711,11 +718,12 @@ mod tests {
     #[test]
     fn choices_that_can_never_hold_define_nothing() {
         // bugs.md #6: gringo leaves `s` underivable, so `:~ s.` grounds away.
-        let l = lower("2 { s } :- not u. 3 { a; b } 1. { c } -1. 1 { d; e } 2.");
+        let l = lower("2 { s } :- not u. 3 { a; b } 1. { c } -1. 1 { d; e } 2. 2 { f; f } 4.");
         let text = l.text();
         assert!(text.contains("{s}:-not u,#false."), "{text}");
         assert!(text.contains("{a;b}:-#false."), "{text}");
         assert!(text.contains("{c}:-#false."), "{text}");
+        assert!(text.contains("{f;f}:-#false."), "{text}");
         assert!(text.contains(":-not u.\n"), "{text}");
         assert!(
             text.contains("{d;e}.\n"),
