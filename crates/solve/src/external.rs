@@ -68,14 +68,7 @@ pub(crate) fn can_support(r: &Rule, h: Atom) -> bool {
                 .filter(|w| w.weight > 0)
                 .map(|w| (w.lit, w.weight))
                 .collect();
-            merged.sort_unstable_by_key(|m| m.0);
-            merged.dedup_by(|later, first| {
-                let same = later.0 == first.0;
-                if same {
-                    first.1 += later.1;
-                }
-                same
-            });
+            merge_by_key(&mut merged, |m| m.0, |m, o| m.1 += o.1);
             for m in &mut merged {
                 m.1 = m.1.min(bound);
             }
@@ -115,18 +108,34 @@ pub(crate) fn can_support(r: &Rule, h: Atom) -> bool {
                     }
                 })
                 .collect();
-            free.sort_unstable_by_key(|f| f.0);
-            free.dedup_by(|later, first| {
-                let same = later.0 == first.0;
-                if same {
-                    first.1 += later.1;
-                    first.2 += later.2;
-                }
-                same
-            });
+            merge_by_key(
+                &mut free,
+                |f| f.0,
+                |f, o| {
+                    f.1 += o.1;
+                    f.2 += o.2;
+                },
+            );
             free.iter().map(|f| f.1.max(f.2)).sum::<i64>() >= *bound
         }
     }
+}
+
+/// Sorts `v` by `key` (stably) and folds each run of equal keys into its first element
+/// with `add`.
+pub(crate) fn merge_by_key<T, K: Ord>(
+    v: &mut Vec<T>,
+    key: impl Fn(&T) -> K,
+    add: impl Fn(&mut T, &T),
+) {
+    v.sort_by_key(&key);
+    v.dedup_by(|later, first| {
+        let same = key(later) == key(first);
+        if same {
+            add(first, later);
+        }
+        same
+    });
 }
 
 /// Whether a conjunction contains a literal and its complement (linear scans for short

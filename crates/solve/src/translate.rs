@@ -173,14 +173,7 @@ impl Solver {
             terms.push((sl, wl.weight, atom));
         }
         // Merge repeated literals (a stable sort keeps the first one's atom).
-        terms.sort_by_key(|t| t.0);
-        terms.dedup_by(|later, first| {
-            let same = later.0 == first.0;
-            if same {
-                first.1 += later.1;
-            }
-            same
-        });
+        crate::external::merge_by_key(&mut terms, |t| t.0, |t, o| t.1 += o.1);
         if bound <= 0 {
             return Some((self.true_lit, BodyDesc::Normal(Vec::new())));
         }
