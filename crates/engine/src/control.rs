@@ -381,8 +381,7 @@ impl Control {
         if let Some(c) = &mut self.cumulative {
             c.append(&delta);
         } else {
-            append(&mut self.pending, &delta);
-            self.pending.atom_count = delta.atom_count.max(self.pending.atom_count);
+            append_owned(&mut self.pending, delta);
         }
         Ok(self.pending_ref())
     }
@@ -424,6 +423,43 @@ fn append(acc: &mut GroundProgram, delta: &GroundProgram) {
     acc.edges.extend(delta.edges.iter().cloned());
     if !delta.atom_names.is_empty() {
         acc.atom_names.extend(delta.atom_names.iter().copied());
+        acc.atom_names.sort_by_key(|(a, _)| *a);
+        acc.atom_names.dedup_by_key(|(a, _)| *a);
+    }
+}
+
+/// [`append`] for a delta that is not needed afterwards: its statements are moved, not
+/// cloned (a one-shot call's whole ground program would otherwise be copied twice).
+fn append_owned(acc: &mut GroundProgram, delta: GroundProgram) {
+    let GroundProgram {
+        atom_count,
+        mut rules,
+        mut minimizes,
+        mut outputs,
+        mut externals,
+        projections,
+        mut assumptions,
+        mut heuristics,
+        mut edges,
+        atom_names,
+        cr_minimizes,
+    } = delta;
+    acc.atom_count = acc.atom_count.max(atom_count);
+    acc.rules.append(&mut rules);
+    let offset = acc.minimizes.len();
+    acc.cr_minimizes
+        .extend(cr_minimizes.iter().map(|i| i + offset));
+    acc.minimizes.append(&mut minimizes);
+    acc.outputs.append(&mut outputs);
+    acc.externals.append(&mut externals);
+    if let Some(p) = projections {
+        acc.add_projection(p);
+    }
+    acc.assumptions.append(&mut assumptions);
+    acc.heuristics.append(&mut heuristics);
+    acc.edges.append(&mut edges);
+    if !atom_names.is_empty() {
+        acc.atom_names.extend(atom_names);
         acc.atom_names.sort_by_key(|(a, _)| *a);
         acc.atom_names.dedup_by_key(|(a, _)| *a);
     }
