@@ -372,3 +372,54 @@ impl<'a> Unifier<'a> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn var(k: u32) -> Term {
+        Term::Var(VarId::from_raw(k))
+    }
+
+    #[test]
+    fn unification_renames_the_two_atoms_apart() {
+        let mut symbols = SymbolTable::new();
+        let a = Term::Sym(symbols.function_str("a", &[], false));
+        let b = Term::Sym(symbols.function_str("b", &[], false));
+        let one = Term::Sym(Symbol::int(1));
+        let two = Term::Sym(Symbol::int(2));
+        // q(Y,b) and q(b,X): Y = b, X = b (bugs.md #8, seed 5 program 271).
+        let head = canonical(&[b.clone(), var(0)]);
+        let occ = canonical(&[var(0), b.clone()]);
+        assert!(unify(&head, &occ, &symbols));
+        // q(1) and q(2) do not unify; q(X) and q(2) do.
+        assert!(!unify(&[one.clone()], &[two.clone()], &symbols));
+        assert!(unify(&canonical(&[var(3)]), &[two], &symbols));
+        // s(Y,Y) and s(X,a) unify, s(Y,Y) and s(a,b) do not.
+        let yy = canonical(&[var(1), var(1)]);
+        assert!(unify(&yy, &canonical(&[var(0), a.clone()]), &symbols));
+        assert!(!unify(&yy, &[a.clone(), b.clone()], &symbols));
+        // A function pattern against a ground function value, and against another name.
+        let fa = Term::Sym(symbols.function_str("f", &[Symbol::int(1)], false));
+        let fx = Term::Fun(
+            symbols.strings_mut().intern("f"),
+            vec![var(0)].into_boxed_slice(),
+            false,
+        );
+        let gx = Term::Fun(
+            symbols.strings_mut().intern("g"),
+            vec![var(0)].into_boxed_slice(),
+            false,
+        );
+        assert!(unify(&canonical(&[fx]), &[fa.clone()], &symbols));
+        assert!(!unify(&canonical(&[gx]), &[fa], &symbols));
+        // Arithmetic unifies with anything.
+        let sum = Term::Binary(
+            aspire_syntax::ast::BinOp::Add,
+            Box::new(var(0)),
+            Box::new(one),
+            aspire_base::Span::default(),
+        );
+        assert!(unify(&canonical(&[sum]), &[a], &symbols));
+    }
+}
