@@ -393,7 +393,11 @@ mod tests {
         let occ = canonical(&[var(0), b.clone()]);
         assert!(unify(&head, &occ, &symbols));
         // q(1) and q(2) do not unify; q(X) and q(2) do.
-        assert!(!unify(&[one.clone()], &[two.clone()], &symbols));
+        assert!(!unify(
+            std::slice::from_ref(&one),
+            std::slice::from_ref(&two),
+            &symbols
+        ));
         assert!(unify(&canonical(&[var(3)]), &[two], &symbols));
         // s(Y,Y) and s(X,a) unify, s(Y,Y) and s(a,b) do not.
         let yy = canonical(&[var(1), var(1)]);
@@ -411,7 +415,11 @@ mod tests {
             vec![var(0)].into_boxed_slice(),
             false,
         );
-        assert!(unify(&canonical(&[fx]), &[fa.clone()], &symbols));
+        assert!(unify(
+            &canonical(&[fx]),
+            std::slice::from_ref(&fa),
+            &symbols
+        ));
         assert!(!unify(&canonical(&[gx]), &[fa], &symbols));
         // Arithmetic unifies with anything.
         let sum = Term::Binary(
