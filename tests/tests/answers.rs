@@ -67,6 +67,7 @@ corpus! {
     aggregate_negated: "aggregate_negated.lp", "0";
     aggregate_head: "aggregate_head.lp", "0";
     aggregate_recursive: "aggregate_recursive.lp", "0";
+    aggregate_recursive_ne: "aggregate_recursive_ne.lp", "0";
     aggregate_loop: "aggregate_loop.lp", "0";
     // Conditional literals, pools, intervals, arithmetic, comparisons, terms.
     conditional_body: "conditional_body.lp", "0";

@@ -185,6 +185,15 @@ impl Collector {
 
     /// Certain sum and the possible tuples with their non-zero weights.
     pub(crate) fn sums(&mut self, em: &mut Emitter) -> (Weight, Vec<(AtomLit, Weight)>) {
+        let (base, poss) = self.sums_indexed(em);
+        (base, poss.into_iter().map(|(_, l, w)| (l, w)).collect())
+    }
+
+    /// [`Collector::sums`] with the index of each possible tuple's entry.
+    pub(crate) fn sums_indexed(
+        &mut self,
+        em: &mut Emitter,
+    ) -> (Weight, Vec<(usize, AtomLit, Weight)>) {
         let mut base: Weight = self.folded;
         let mut poss = Vec::new();
         for i in 0..self.entries.len() {
@@ -195,10 +204,15 @@ impl Collector {
                 base = base.wrapping_add(w);
             } else if w != 0 {
                 let l = self.tuple_lit(i, em);
-                poss.push((l, w));
+                poss.push((i, l, w));
             }
         }
         (base, poss)
+    }
+
+    /// The conditions (conjunctions) under which entry `i`'s tuple holds.
+    pub(crate) fn tuple_conds(&self, i: usize) -> &[Vec<AtomLit>] {
+        &self.entries[i].conds
     }
 
     /// Whether some value the aggregate may take (see [`Collector::candidates`], over

@@ -101,7 +101,8 @@ impl Collector {
                         for &(i, w) in &poss {
                             if eval::compare(weak, w, b, symbols) {
                                 let p = self.tuple_lit(i, em);
-                                lits.push(false_in_h(p, x, em).pos());
+                                let conds = self.tuple_conds(i).to_vec();
+                                lits.push(false_in_h(p, &conds, x, em).pos());
                             }
                         }
                         if lits.is_empty() {
@@ -115,12 +116,18 @@ impl Collector {
                 acc
             }
             _ => {
-                let (base, poss) = self.sums(em);
+                let (base, indexed) = self.sums_indexed(em);
+                let poss: Vec<(AtomLit, Weight)> =
+                    indexed.iter().map(|&(_, l, w)| (l, w)).collect();
                 let intervals = allowed_intervals(guards);
                 let convex_positive = intervals.len() <= 1 && poss.iter().all(|p| p.1 > 0);
                 if convex_positive || poss.is_empty() {
                     return self.holds(guards, em, symbols);
                 }
+                let conds: Vec<Vec<Vec<AtomLit>>> = indexed
+                    .iter()
+                    .map(|&(i, _, _)| self.tuple_conds(i).to_vec())
+                    .collect();
                 let mut falses: Vec<Option<aspire_program::Atom>> = vec![None; poss.len()];
                 let mut alts: Vec<Tri> = Vec::new();
                 for (lo, hi) in intervals {
@@ -133,7 +140,8 @@ impl Collector {
                             if w > 0 {
                                 lits.push((p, w));
                             } else {
-                                let e = *falses[k].get_or_insert_with(|| false_in_h(p, x, em));
+                                let e = *falses[k]
+                                    .get_or_insert_with(|| false_in_h(p, &conds[k], x, em));
                                 lits.push((e.pos(), -w));
                             }
                         }
@@ -149,7 +157,8 @@ impl Collector {
                             if w < 0 {
                                 lits.push((p, -w));
                             } else {
-                                let e = *falses[k].get_or_insert_with(|| false_in_h(p, x, em));
+                                let e = *falses[k]
+                                    .get_or_insert_with(|| false_in_h(p, &conds[k], x, em));
                                 lits.push((e.pos(), w));
                             }
                         }
@@ -167,10 +176,17 @@ impl Collector {
     }
 }
 
-/// The atom `e` that holds in `H` iff literal `p` does not (under the aggregate atom
-/// `x` in `M`): `e :- not p.  e :- x.  e ; P :- not not x.` with `P` the atom of `p`
-/// (a new atom `P :- p.` if `p` is not a positive literal).
-fn false_in_h(p: AtomLit, x: Atom, em: &mut Emitter) -> Atom {
+/// The atom `e` that holds in `H` iff the tuple literal `p` does not (under the
+/// aggregate atom `x` in `M`): `e :- not P.  e :- x.  e ; P1 ; … ; Pm :- not not x.`
+/// with `P` the atom of `p` (a new atom `P :- p.` if `p` is not a positive literal) and
+/// `Pk` an atom for the tuple's k-th condition `Ck`: the literal itself when `Ck` is one
+/// positive literal, otherwise a new atom `Pk :- Ck.` from which every positive atom
+/// `a` of `Ck` is derived back (`a :- Pk.`, as gringo does). Without the back rules the
+/// disjunction could make a condition's atom true in `H` while the condition is false
+/// there, and a real answer set would fail the minimality check (bugs.md #9:
+/// `q(b,Y) :- #sum{1,V,W : q(V,W), q(b,b)} != 1, dom(Y). dom(a;b). q(a,a).` was
+/// UNSATISFIABLE). The back rules add nothing to `M`: `Pk` holds there only with `Ck`.
+fn false_in_h(p: AtomLit, conds: &[Vec<AtomLit>], x: Atom, em: &mut Emitter) -> Atom {
     let pa = if p.is_positive() {
         p.atom()
     } else {
@@ -179,9 +195,24 @@ fn false_in_h(p: AtomLit, x: Atom, em: &mut Emitter) -> Atom {
         a
     };
     let e = em.fresh();
+    let mut heads = vec![e];
+    for c in conds {
+        match c.as_slice() {
+            [l] if l.is_positive() => heads.push(l.atom()),
+            _ => {
+                let pk = em.fresh();
+                em.rule(HeadKind::Disjunctive, vec![pk], c.clone());
+                for l in c.iter().filter(|l| l.is_positive()) {
+                    em.rule(HeadKind::Disjunctive, vec![l.atom()], vec![pk.pos()]);
+                }
+                heads.push(pk);
+            }
+        }
+    }
+    heads.dedup();
     em.rule(HeadKind::Disjunctive, vec![e], vec![pa.neg()]);
     em.rule(HeadKind::Disjunctive, vec![e], vec![x.pos()]);
     let nn = em.not_not(x);
-    em.rule(HeadKind::Disjunctive, vec![e, pa], vec![nn]);
+    em.rule(HeadKind::Disjunctive, heads, vec![nn]);
     e
 }
