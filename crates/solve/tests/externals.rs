@@ -3,28 +3,11 @@
 //! stops being external. Every expected set below was checked with
 //! `clingo 0 FILE.aspif` (the files are in `tests/regressions/` where noted).
 
-use aspire_program::{Atom, ExternalValue, GroundProgram, HeadKind, Rule, WeightedLit};
+use aspire_program::{ExternalValue, GroundProgram, HeadKind, Rule, WeightedLit};
 use aspire_solve::{SolveConfig, Solver};
 
-fn models_of(s: &mut Solver) -> Vec<Vec<Atom>> {
-    let mut out = Vec::new();
-    let summary = s.solve(&[], &mut |m| {
-        out.push(m.atoms.clone());
-        true
-    });
-    assert!(summary.exhausted, "enumeration finishes");
-    out.sort();
-    out
-}
-
-fn all_models(p: &GroundProgram) -> Vec<Vec<Atom>> {
-    let config = SolveConfig {
-        models: 0,
-        ..SolveConfig::default()
-    };
-    let mut s = Solver::new(p, &config).expect("a valid program");
-    models_of(&mut s)
-}
+mod common;
+use common::{all_models, models_of};
 
 fn w(a: aspire_program::AtomLit, weight: i64) -> WeightedLit {
     WeightedLit::new(a, weight)

@@ -11,24 +11,8 @@ use aspire_program::{
 };
 use aspire_solve::{SolveConfig, Solver};
 
-fn models_of(s: &mut Solver) -> Vec<Vec<Atom>> {
-    let mut out = Vec::new();
-    let summary = s.solve(&[], &mut |m| {
-        out.push(m.atoms.clone());
-        true
-    });
-    assert!(summary.exhausted, "enumeration finishes");
-    out.sort();
-    out
-}
-
-fn all_models(p: &GroundProgram) -> Vec<Vec<Atom>> {
-    let config = SolveConfig {
-        models: 0,
-        ..SolveConfig::default()
-    };
-    models_of(&mut Solver::new(p, &config).expect("a valid program"))
-}
+mod common;
+use common::{all_models, models_of};
 
 fn ones(lits: &[AtomLit]) -> Vec<WeightedLit> {
     lits.iter().map(|&l| WeightedLit::new(l, 1)).collect()

@@ -2,23 +2,9 @@
 //! sets derived independently (by hand or by brute force in the test).
 
 use aspire_program::{Atom, GroundProgram, HeadKind, WeightedLit};
-use aspire_solve::{SolveConfig, Solver};
 
-fn all_models(p: &GroundProgram) -> Vec<Vec<Atom>> {
-    let config = SolveConfig {
-        models: 0,
-        ..SolveConfig::default()
-    };
-    let mut s = Solver::new(p, &config).expect("a valid program");
-    let mut out = Vec::new();
-    let summary = s.solve(&[], &mut |m| {
-        out.push(m.atoms.clone());
-        true
-    });
-    assert!(summary.exhausted, "enumeration finishes");
-    out.sort();
-    out
-}
+mod common;
+use common::all_models;
 
 /// `{b}. a :- 1 ≤ #sum{1: a; 1: b}.` The weight body sources `a` through `b`; once `a` is
 /// sourced, `a` itself must not count towards the body (it depends on it), so with `b`
