@@ -407,29 +407,11 @@ impl Control {
 
 /// Appends the statements of `delta` to `acc` (atom numbers are global).
 fn append(acc: &mut GroundProgram, delta: &GroundProgram) {
-    acc.atom_count = acc.atom_count.max(delta.atom_count);
-    acc.rules.extend(delta.rules.iter().cloned());
-    let offset = acc.minimizes.len();
-    acc.cr_minimizes
-        .extend(delta.cr_minimizes.iter().map(|i| i + offset));
-    acc.minimizes.extend(delta.minimizes.iter().cloned());
-    acc.outputs.extend(delta.outputs.iter().cloned());
-    acc.externals.extend(delta.externals.iter().cloned());
-    if let Some(p) = &delta.projections {
-        acc.add_projection(p.iter().copied());
-    }
-    acc.assumptions.extend(delta.assumptions.iter().copied());
-    acc.heuristics.extend(delta.heuristics.iter().cloned());
-    acc.edges.extend(delta.edges.iter().cloned());
-    if !delta.atom_names.is_empty() {
-        acc.atom_names.extend(delta.atom_names.iter().copied());
-        acc.atom_names.sort_by_key(|(a, _)| *a);
-        acc.atom_names.dedup_by_key(|(a, _)| *a);
-    }
+    append_owned(acc, delta.clone());
 }
 
-/// [`append`] for a delta that is not needed afterwards: its statements are moved, not
-/// cloned (a one-shot call's whole ground program would otherwise be copied twice).
+/// Appends the statements of `delta` to `acc`, moving them (a ground call's delta goes
+/// to the solver's pending program this way, so that it is copied once, not twice).
 fn append_owned(acc: &mut GroundProgram, delta: GroundProgram) {
     let GroundProgram {
         atom_count,

@@ -101,8 +101,7 @@ impl Collector {
                         for &(i, w) in &poss {
                             if eval::compare(weak, w, b, symbols) {
                                 let p = self.tuple_lit(i, em);
-                                let conds = self.tuple_conds(i).to_vec();
-                                lits.push(false_in_h(p, &conds, x, em).pos());
+                                lits.push(false_in_h(p, self.tuple_conds(i), x, em).pos());
                             }
                         }
                         if lits.is_empty() {
@@ -124,10 +123,6 @@ impl Collector {
                 if convex_positive || poss.is_empty() {
                     return self.holds(guards, em, symbols);
                 }
-                let conds: Vec<Vec<Vec<AtomLit>>> = indexed
-                    .iter()
-                    .map(|&(i, _, _)| self.tuple_conds(i).to_vec())
-                    .collect();
                 let mut falses: Vec<Option<aspire_program::Atom>> = vec![None; poss.len()];
                 let mut alts: Vec<Tri> = Vec::new();
                 for (lo, hi) in intervals {
@@ -140,8 +135,9 @@ impl Collector {
                             if w > 0 {
                                 lits.push((p, w));
                             } else {
-                                let e = *falses[k]
-                                    .get_or_insert_with(|| false_in_h(p, &conds[k], x, em));
+                                let e = *falses[k].get_or_insert_with(|| {
+                                    false_in_h(p, self.tuple_conds(indexed[k].0), x, em)
+                                });
                                 lits.push((e.pos(), -w));
                             }
                         }
@@ -157,8 +153,9 @@ impl Collector {
                             if w < 0 {
                                 lits.push((p, -w));
                             } else {
-                                let e = *falses[k]
-                                    .get_or_insert_with(|| false_in_h(p, &conds[k], x, em));
+                                let e = *falses[k].get_or_insert_with(|| {
+                                    false_in_h(p, self.tuple_conds(indexed[k].0), x, em)
+                                });
                                 lits.push((e.pos(), w));
                             }
                         }

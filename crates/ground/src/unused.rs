@@ -54,12 +54,13 @@ pub fn droppable(
             queue.push(p);
         }
     };
+    let all: aspire_base::HashSet<Sig> = sigs.iter().copied().collect();
     for (p, sig) in sigs.iter_enumerated() {
         let complement = Sig {
             negated: !sig.negated,
             ..*sig
         };
-        if shown.contains(sig) || sigs.iter().any(|s| *s == complement) {
+        if shown.contains(sig) || all.contains(&complement) {
             mark(p, &mut observed, &mut queue);
         }
     }
