@@ -482,6 +482,23 @@ impl Solver {
         id
     }
 
+    /// Removes propagator `id` for good: its watches go, it is never called again (its
+    /// id stays taken). Backtracks to the root first; the caller must know that no
+    /// literal of the root level has the propagator as its reason (a propagator guarded
+    /// by an assumption, as the unfounded-set checks of a growing ASP solver are).
+    pub fn remove_propagator(&mut self, id: PropId) {
+        self.backtrack(0);
+        let Some(slot) = self.props.get_mut(id.0 as usize) else {
+            return;
+        };
+        slot.p = Box::new(Removed);
+        slot.scheduled = false;
+        self.prop_order.retain(|&i| i != id.0);
+        for ws in &mut self.prop_watches {
+            ws.retain(|&(i, _)| i != id.0);
+        }
+    }
+
     /// Runs `f` on propagator `id` with a context.
     pub(crate) fn with_propagator<R>(
         &mut self,
@@ -523,3 +540,19 @@ impl Solver {
 }
 
 use std::any::Any;
+
+/// What a removed propagator's slot holds.
+struct Removed;
+
+impl crate::propagator::Propagator for Removed {
+    fn propagate(&mut self, _ctx: &mut Context<'_>) {}
+    fn explain(
+        &mut self,
+        _lit: Lit,
+        _data: u32,
+        _a: &crate::assign::Assignment,
+        _out: &mut Vec<Lit>,
+    ) {
+        unreachable!("a removed propagator is the reason of no literal")
+    }
+}
