@@ -51,6 +51,30 @@ impl Objective {
         normalize(lv);
     }
 
+    /// Drops the literals whose value is fixed (`value` gives `Some` for them): a true
+    /// one's weight moves into the level's offset. Returns whether anything changed.
+    /// A multi-shot objective collects the soft literals of every step; those of steps
+    /// whose rules are gone are false for good and would only lengthen each call's
+    /// assumptions.
+    pub(crate) fn prune(&mut self, value: impl Fn(Lit) -> Option<bool>) -> bool {
+        let mut changed = false;
+        for lv in &mut self.levels {
+            let before = lv.lits.len();
+            let mut offset = 0;
+            lv.lits.retain(|&(l, w)| match value(l) {
+                Some(true) => {
+                    offset += w;
+                    false
+                }
+                Some(false) => false,
+                None => true,
+            });
+            lv.offset += offset;
+            changed |= lv.lits.len() != before;
+        }
+        changed
+    }
+
     pub(crate) fn is_empty(&self) -> bool {
         self.levels.is_empty()
     }

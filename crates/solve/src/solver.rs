@@ -27,6 +27,8 @@ pub(crate) enum AtomState {
     Defined,
     /// External with this value.
     External(ExternalValue),
+    /// External with this value whose rules may grow over the steps (`growing.rs`).
+    Growing(ExternalValue),
 }
 
 /// An error in a program handed to the solver.
@@ -36,6 +38,8 @@ pub enum SolveError {
     Invalid(String),
     /// An atom of an earlier step received rules although it is not external.
     Redefinition(Atom),
+    /// A growing solver (`growing.rs`) cannot take this construct.
+    Growing(&'static str),
 }
 
 impl std::fmt::Display for SolveError {
@@ -45,6 +49,7 @@ impl std::fmt::Display for SolveError {
             SolveError::Redefinition(a) => {
                 write!(f, "atom {} of an earlier step is redefined", a.get())
             }
+            SolveError::Growing(what) => write!(f, "a growing solver cannot take {what}"),
         }
     }
 }
@@ -135,6 +140,8 @@ pub struct Solver {
     /// The acyclicity propagator of the `#edge` directives (`edge.rs`), once there are
     /// edges.
     pub(crate) acyclicity: Option<PropId>,
+    /// The state of growing definitions, for a solver made by `new_growing`.
+    pub(crate) growing: Option<crate::growing::Growing>,
 }
 
 impl std::fmt::Debug for Solver {
@@ -148,10 +155,17 @@ impl std::fmt::Debug for Solver {
 impl Solver {
     /// Translates `program` for solving with `config`.
     pub fn new(program: &GroundProgram, config: &SolveConfig) -> Result<Solver, SolveError> {
+        let mut s = Solver::empty(config);
+        s.translate(program)?;
+        Ok(s)
+    }
+
+    /// A solver without atoms.
+    pub(crate) fn empty(config: &SolveConfig) -> Solver {
         let mut sat = aspire_cdcl::Solver::new(config.cdcl.clone());
         let t = sat.new_var();
         sat.add_clause(&[t.pos()]);
-        let mut s = Solver {
+        Solver {
             sat,
             config: config.clone(),
             true_lit: t.pos(),
@@ -174,9 +188,8 @@ impl Solver {
             bound_act: None,
             time_limit: None,
             acyclicity: None,
-        };
-        s.translate(program)?;
-        Ok(s)
+            growing: None,
+        }
     }
 
     /// Adds a further program step. Atoms keep their numbers; new atoms may appear;
@@ -192,13 +205,23 @@ impl Solver {
         if a >= self.atom_state.len() {
             return;
         }
-        if let AtomState::External(_) = self.atom_state[a] {
-            if value == ExternalValue::Release {
-                self.release(atom);
-            } else {
-                self.atom_state[a] = AtomState::External(value);
-            }
+        match self.atom_state[a] {
+            AtomState::External(_) if value == ExternalValue::Release => self.release(atom),
+            AtomState::External(_) => self.atom_state[a] = AtomState::External(value),
+            AtomState::Growing(_) if value == ExternalValue::Release => self.release(atom),
+            AtomState::Growing(_) => self.set_growing(a, value),
+            _ => {}
         }
+    }
+
+    /// Whether `atom` is an external (or growing) atom whose value can be assigned.
+    pub fn is_assignable(&self, atom: Atom) -> bool {
+        let a = atom.get() as usize;
+        a < self.atom_state.len()
+            && matches!(
+                self.atom_state[a],
+                AtomState::External(_) | AtomState::Growing(_)
+            )
     }
 
     /// The options.
@@ -264,11 +287,14 @@ impl Solver {
     /// ones, and literals fixed by earlier optimisation phases.
     pub(crate) fn assumption_lits(&self, assumptions: &[AtomLit]) -> Vec<Lit> {
         let mut out = self.program_assumptions.clone();
+        self.growing_assumptions(&mut out);
         for (a, st) in self.atom_state.iter().enumerate() {
-            if let AtomState::External(v) = st {
+            if let AtomState::External(v) | AtomState::Growing(v) = st {
                 match v {
                     ExternalValue::True => out.push(self.atom_lit[a]),
-                    ExternalValue::False => out.push(!self.atom_lit[a]),
+                    ExternalValue::False if matches!(st, AtomState::External(_)) => {
+                        out.push(!self.atom_lit[a])
+                    }
                     _ => {}
                 }
             }
@@ -334,8 +360,25 @@ impl Solver {
         on_model: &mut dyn FnMut(&Model) -> bool,
     ) -> SolveSummary {
         self.start_deadline();
+        self.refresh_growing();
         let lits = self.assumption_lits(assumptions);
         let optimize = !self.objective.is_empty() && self.config.opt_mode != OptMode::Ignore;
+        if optimize {
+            let sat = &self.sat;
+            let pruned = self.objective.prune(|l| match sat.root_value(l) {
+                Value::True => Some(true),
+                Value::False => Some(false),
+                Value::Unassigned => None,
+            });
+            // The minimize propagator is keyed by the objective's size: a pruned
+            // objective needs a new one.
+            if pruned
+                && let Some((id, _)) = self.minimize.take()
+                && let Some(p) = self.sat.propagator_mut::<crate::minimize::MinimizeProp>(id)
+            {
+                p.bound = None;
+            }
+        }
         match self.config.enum_mode {
             EnumMode::Brave | EnumMode::Cautious
                 if optimize && matches!(self.config.opt_mode, OptMode::Opt | OptMode::OptN) =>
@@ -358,6 +401,7 @@ impl Solver {
         on_model: &mut dyn FnMut(&Model) -> bool,
     ) -> SolveSummary {
         self.start_deadline();
+        self.refresh_growing();
         let lits = self.assumption_lits(assumptions);
         self.subset_minimal(atoms, &lits, on_model)
     }

@@ -78,7 +78,9 @@ impl Solver {
     /// being translated.
     fn droppable_true(&self, l: AtomLit) -> bool {
         let a = l.atom().get() as usize;
-        self.fact[a] || self.step_scc.get(a).is_none_or(|&c| c == NONE)
+        // A growing solver: a later step may close a cycle through any atom.
+        self.fact[a]
+            || (!self.is_growing_solver() && self.step_scc.get(a).is_none_or(|&c| c == NONE))
     }
 
     /// Builds the body literal of a conjunction; `None` if the body is false at the root.
@@ -220,22 +222,33 @@ impl Solver {
             }
         }
         let mut released = vec![false; n as usize + 1];
+        let growing = self.growing.is_some();
         for e in &p.externals {
             let a = e.atom.get() as usize;
-            if supportable[a] || released[a] {
+            if (supportable[a] && !growing) || released[a] {
                 continue;
             }
             match self.atom_state[a] {
-                AtomState::Open | AtomState::External(_) => {
+                AtomState::Open | AtomState::External(_) | AtomState::Growing(_) => {
                     self.ensure_atom_var(a);
                     if e.value == ExternalValue::Release {
                         // An external of an earlier step becomes a normal atom now; a
                         // new atom stays `Open` (a normal atom of this step).
                         released[a] = true;
                         self.release(e.atom);
+                    } else if growing {
+                        self.set_growing(a, e.value);
                     } else {
                         self.atom_state[a] = AtomState::External(e.value);
                     }
+                }
+                // A growing solver cannot give a defined atom the fact or choice of a
+                // value (`growing.rs`): the caller builds a new solver.
+                AtomState::Defined
+                    if growing
+                        && !matches!(e.value, ExternalValue::False | ExternalValue::Release) =>
+                {
+                    return Err(SolveError::Redefinition(e.atom));
                 }
                 AtomState::Defined => {}
             }
@@ -244,7 +257,12 @@ impl Solver {
         let mut has_rule = vec![false; n as usize + 1];
         for r in &p.rules {
             for &h in &r.head {
-                if h.get() <= old && self.atom_state[h.get() as usize] == AtomState::Defined {
+                let a = h.get() as usize;
+                // A growing solver lets a fact get rules (they change nothing).
+                if h.get() <= old
+                    && self.atom_state[a] == AtomState::Defined
+                    && !(growing && self.fact[a])
+                {
                     return Err(SolveError::Redefinition(h));
                 }
                 has_rule[h.get() as usize] = true;
@@ -280,6 +298,10 @@ impl Solver {
         for r in &p.rules {
             if r.head.is_empty() {
                 continue;
+            }
+            // A growing solver cannot shift a disjunction (`growing.rs`).
+            if growing && r.kind == HeadKind::Disjunctive && r.head.len() > 1 {
+                return Err(SolveError::Growing("a disjunctive head"));
             }
             for l in r.body.lits() {
                 if l.is_positive()
@@ -421,14 +443,26 @@ impl Solver {
             // earlier step).
             match self.atom_state[a] {
                 AtomState::External(_) if !supportable[a] => continue,
+                // Its support clause is added before the next solve call.
+                AtomState::Growing(_) => {
+                    if let Some(g) = &mut self.growing {
+                        g.dirty = true;
+                    }
+                    continue;
+                }
                 _ => self.atom_state[a] = AtomState::Defined,
             }
             if !self.substituted[a] {
                 self.add_support_clause(a);
             }
         }
-        // The unfounded-set check on the non-trivial SCCs.
-        self.add_unfounded_check(&scc, n);
+        // The unfounded-set check on the non-trivial SCCs (in a growing solver, on
+        // those of all steps, before the next solve call).
+        if growing {
+            self.grown();
+        } else {
+            self.add_unfounded_check(&scc, n, None);
+        }
         self.step_scc.clear();
         if !non_hcf.is_empty() {
             let check = MinimalityCheck::new(self, &scc, p, non_hcf);
@@ -476,7 +510,9 @@ impl Solver {
             }
         }
         let candidate = |s: &Solver, a: usize| -> bool {
-            a as u32 > old
+            // A growing solver's check needs every atom's own supports (`growing.rs`).
+            !s.is_growing_solver()
+                && a as u32 > old
                 && s.atom_lit[a] == Lit::UNDEF
                 && count[a] == 1
                 && scc[a] == NONE
@@ -545,7 +581,7 @@ impl Solver {
             || can_support(&p.rules[rule], h)
     }
 
-    fn add_support_clause(&mut self, a: usize) {
+    pub(crate) fn add_support_clause(&mut self, a: usize) {
         let l = self.atom_lit[a];
         let mut c = vec![!l];
         for (b, _) in &self.supports[a] {
@@ -557,9 +593,18 @@ impl Solver {
     /// Releases an external atom: from now on it needs support like any atom.
     pub(crate) fn release(&mut self, atom: Atom) {
         let a = atom.get() as usize;
-        if let AtomState::External(_) = self.atom_state[a] {
-            self.atom_state[a] = AtomState::Defined;
-            self.add_support_clause(a);
+        match self.atom_state[a] {
+            AtomState::External(_) => {
+                self.atom_state[a] = AtomState::Defined;
+                self.add_support_clause(a);
+            }
+            // Released in cumulative mode: false for good, its rules are gone.
+            AtomState::Growing(_) => {
+                self.atom_state[a] = AtomState::Defined;
+                let l = self.atom_lit[a];
+                self.sat.add_clause(&[!l]);
+            }
+            _ => {}
         }
     }
 
@@ -589,7 +634,14 @@ impl Solver {
         }
     }
 
-    fn add_unfounded_check(&mut self, scc: &[u32], n: u32) {
+    /// Adds the unfounded-set check of the non-trivial SCCs `scc`, acting only while
+    /// `guard` (if any) is true.
+    pub(crate) fn add_unfounded_check(
+        &mut self,
+        scc: &[u32],
+        n: u32,
+        guard: Option<Lit>,
+    ) -> Option<aspire_cdcl::PropId> {
         let mut index = vec![u32::MAX; n as usize + 1];
         let mut atoms = Vec::new();
         for a in 1..=n as usize {
@@ -602,7 +654,7 @@ impl Solver {
             }
         }
         if atoms.is_empty() {
-            return;
+            return None;
         }
         let mut bodies: Vec<UfsBody> = Vec::new();
         // Body nodes are shared per SCC between rules with the same body literal *and*
@@ -660,9 +712,10 @@ impl Solver {
             b.preds.dedup();
         }
         self.ufs_atoms += atoms.len();
-        let id = self
-            .sat
-            .add_propagator(Box::new(Unfounded::new(atoms, bodies)));
+        let mut check = Unfounded::new(atoms, bodies);
+        check.guard = guard;
+        let id = self.sat.add_propagator(Box::new(check));
         self.ufs_props.push(id);
+        Some(id)
     }
 }
