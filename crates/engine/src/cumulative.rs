@@ -22,13 +22,28 @@
 //! and so are rules for it added later.
 //!
 //! # Solving
-//! Since definitions grow between steps, the completion and the unfounded-set
-//! structures of a solver built for an earlier step are not those of the current
-//! program, and learnt clauses derived from them may be unsound. The solver is
-//! therefore rebuilt from the live program (the union minus the pruned rules) at every
-//! solve call; nothing learnt is kept. Grounding, the dominant cost of re-running a
-//! growing program, is incremental; the solver's construction is linear in the live
-//! program.
+//! Since definitions grow between steps, the completion of a solver built for an
+//! earlier step is not that of the current program. Two ways to solve:
+//!
+//! - *plain* (the default): a fresh solver is built from the live program (the union
+//!   minus the pruned rules) at every solve call; nothing learnt is kept, but what a
+//!   release pruned is gone from the solver.
+//! - *growing* ([`Control::set_growing_solver`]): one solver for the session
+//!   (`aspire_solve`'s `growing` module). Every external atom may receive rules in
+//!   later steps; its support clause and the unfounded-set check carry an activation
+//!   literal that is retired and renewed when the program changes, so clauses learnt
+//!   from them are satisfied from then on and the rest stay sound. Each grounding step
+//!   (its rules without the pruned ones), value change, release and closed definition
+//!   ([`Control::close_external`]) is handed to that solver before the next solve call.
+//!   Where it cannot follow (a non-external atom of an earlier step gets rules, a
+//!   disjunctive head, a value of an atom that is not external to it), it is rebuilt
+//!   from the live program, and if even that cannot be a growing solver, a plain one is
+//!   built at every call from then on.
+//!
+//! On the AIA agent's sessions the plain way is faster (docs/PERFORMANCE.md, "Agent"):
+//! a growing solver keeps the clauses of pruned rules (satisfied at the root, but not
+//! deleted), fixes nothing at the root about a growing atom, and rebuilds its
+//! unfounded-set check at every step.
 //!
 //! # Invariants
 //! - `live` holds exactly the rules, minimize statements and directives of every
@@ -36,6 +51,8 @@
 //!   atom names: the session's `program` keeps those).
 //! - `rules_of[a]` is the number of live rules whose head contains atom `a`.
 //! - A released atom never appears in a live rule (neither head nor positive body).
+//! - When `synced`, the session's solver is a growing solver for the live program as
+//!   it was before the operations in `ops`.
 
 use crate::control::{Control, Error};
 use aspire_base::HashMap;
@@ -53,8 +70,29 @@ pub(crate) struct Cumulative {
     values: HashMap<Atom, ExternalValue>,
     /// The released atoms (index by atom number).
     released: Vec<bool>,
-    /// The time the last solver construction took.
+    /// The time the last solver construction (or update) took.
     pub(crate) build_time: std::time::Duration,
+    /// The grounding steps and value changes not yet handed to the solver.
+    ops: Vec<Op>,
+    /// Whether the session's solver is a growing solver for the live program before
+    /// `ops`.
+    synced: bool,
+    /// Whether the session asked for a growing solver and none failed so far (plain
+    /// solvers otherwise).
+    growing: bool,
+    /// How many times the solver was built from the whole live program.
+    pub(crate) rebuilds: u32,
+}
+
+/// A change to hand to the growing solver.
+#[derive(Debug)]
+enum Op {
+    /// A grounding step, without the rules pruned by releases.
+    Step(Box<GroundProgram>),
+    /// A new value (or the release) of an atom.
+    Value(Atom, ExternalValue),
+    /// The end of an external atom's definition.
+    Close(Atom),
 }
 
 impl Cumulative {
@@ -77,12 +115,20 @@ impl Cumulative {
     /// Adds a grounding step (its rules for released atoms are dropped at once).
     pub(crate) fn append(&mut self, delta: &GroundProgram) {
         self.grow(delta.atom_count);
+        let mut step = GroundProgram {
+            atom_count: delta.atom_count,
+            ..GroundProgram::default()
+        };
         for e in &delta.externals {
             match e.value {
-                ExternalValue::Release => self.release(e.atom),
+                ExternalValue::Release => {
+                    self.prune(e.atom);
+                    step.externals.push(*e);
+                }
                 v => {
                     if !self.is_released(e.atom) {
                         self.values.insert(e.atom, v);
+                        step.externals.push(*e);
                     }
                 }
             }
@@ -92,9 +138,16 @@ impl Cumulative {
                 for &h in &r.head {
                     self.rules_of[h.get() as usize] += 1;
                 }
+                step.rules.push(r.clone());
                 self.live.rules.push(r);
             }
         }
+        step.minimizes = delta.minimizes.clone();
+        step.projections = delta.projections.clone();
+        step.assumptions = delta.assumptions.clone();
+        step.heuristics = delta.heuristics.clone();
+        step.edges = delta.edges.clone();
+        self.ops.push(Op::Step(Box::new(step)));
         let offset = self.live.minimizes.len();
         self.live
             .cr_minimizes
@@ -144,6 +197,15 @@ impl Cumulative {
 
     /// Makes `atom` false for good and prunes the live rules that mention it.
     pub(crate) fn release(&mut self, atom: Atom) {
+        if !self.is_released(atom) {
+            self.ops.push(Op::Value(atom, ExternalValue::Release));
+        }
+        self.prune(atom);
+    }
+
+    /// [`Cumulative::release`] without telling the solver (a release inside a grounding
+    /// step reaches it with the step).
+    fn prune(&mut self, atom: Atom) {
         self.grow(atom.get());
         if self.is_released(atom) {
             return;
@@ -181,11 +243,82 @@ impl Cumulative {
             self.release(atom);
         } else {
             self.values.insert(atom, value);
+            self.ops.push(Op::Value(atom, value));
         }
         true
     }
 
-    /// A solver for the live program with the externals' current values.
+    /// Ends the definition of external `atom` of value `False`: it is a normal atom from
+    /// now on (defined by its rules so far, and by any later ones). `false` if it is not
+    /// such an external.
+    pub(crate) fn close(&mut self, atom: Atom) -> bool {
+        if self.values.get(&atom) != Some(&ExternalValue::False) {
+            return false;
+        }
+        self.values.remove(&atom);
+        self.ops.push(Op::Close(atom));
+        true
+    }
+
+    /// Brings `solver` up to date with the live program: hands the pending steps and
+    /// value changes to the growing solver, or builds a new solver (growing if asked
+    /// for, otherwise plain).
+    pub(crate) fn sync(
+        &mut self,
+        solver: &mut Option<Solver>,
+        config: &aspire_solve::SolveConfig,
+    ) -> Result<(), Error> {
+        let start = std::time::Instant::now();
+        let ops = std::mem::take(&mut self.ops);
+        if self.synced
+            && let Some(s) = solver.as_mut()
+            && ops.iter().all(|op| match op {
+                Op::Step(p) => s.add_program(p).is_ok(),
+                Op::Close(a) => s.close(*a),
+                Op::Value(a, v) => {
+                    let ok = s.is_assignable(*a);
+                    if ok {
+                        s.assign_external(*a, *v);
+                    }
+                    ok
+                }
+            })
+        {
+            self.build_time = start.elapsed();
+            return Ok(());
+        }
+        // The growing solver could not follow (or there is none): build one afresh.
+        self.rebuilds += 1;
+        if self.growing {
+            let externals: Vec<External> = self.sorted_values();
+            self.live.externals = externals;
+            let result = Solver::new_growing(&self.live, config);
+            self.live.externals.clear();
+            if let Ok(s) = result {
+                *solver = Some(s);
+                self.synced = true;
+                self.build_time = start.elapsed();
+                return Ok(());
+            }
+            self.growing = false;
+        }
+        self.synced = false;
+        *solver = Some(self.solver(config)?);
+        Ok(())
+    }
+
+    /// The current values of the externals, by atom.
+    fn sorted_values(&self) -> Vec<External> {
+        let mut externals: Vec<External> = self
+            .values
+            .iter()
+            .map(|(&atom, &value)| External { atom, value })
+            .collect();
+        externals.sort_by_key(|e| e.atom);
+        externals
+    }
+
+    /// A plain solver for the live program with the externals' current values.
     pub(crate) fn solver(&mut self, config: &aspire_solve::SolveConfig) -> Result<Solver, Error> {
         let mut externals: Vec<(Atom, ExternalValue)> =
             self.values.iter().map(|(&a, &v)| (a, v)).collect();
@@ -233,6 +366,32 @@ impl Control {
         self.solver = None;
     }
 
+    /// Declares, in cumulative mode, that the external atom `atom` (of value `False`)
+    /// gets no more rules: from now on it is a normal atom defined by its rules. This
+    /// changes no answer set (an external of value `False` is defined by its rules
+    /// anyway), but the growing solver can then fix its consequences for good, as for
+    /// any normal atom, instead of re-deriving them under an assumption in every call.
+    /// A later rule for it is still taken (the solver is rebuilt then). Returns `false`
+    /// if the symbol is not such an external (outside cumulative mode: always).
+    pub fn close_external(&mut self, atom: aspire_program::Symbol) -> bool {
+        let Some(a) = self.atom_of(atom) else {
+            return false;
+        };
+        self.cumulative.as_mut().is_some_and(|c| c.close(a))
+    }
+
+    /// Chooses, in cumulative mode, between one growing solver for the session (on) and
+    /// a plain solver built from the live program at every solve call (off, the
+    /// default; see the module documentation). Call it after [`Control::set_cumulative`].
+    pub fn set_growing_solver(&mut self, on: bool) {
+        if let Some(c) = &mut self.cumulative {
+            c.growing = on;
+            c.synced = false;
+            c.ops.clear();
+        }
+        self.solver = None;
+    }
+
     /// Whether cumulative mode is on.
     pub fn is_cumulative(&self) -> bool {
         self.cumulative.is_some()
@@ -252,6 +411,13 @@ impl Control {
             .as_ref()
             .map(|c| c.build_time)
             .unwrap_or_default()
+    }
+
+    /// How many times cumulative mode built its solver from the whole live program
+    /// (once at the first solve call; again where the growing solver cannot follow, see
+    /// the module documentation). Zero outside cumulative mode.
+    pub fn solver_rebuilds(&self) -> u32 {
+        self.cumulative.as_ref().map_or(0, |c| c.rebuilds)
     }
 
     /// The number of rules a cumulative solve call would see (all rules otherwise).

@@ -20,10 +20,10 @@ impl Control {
                     "cumulative mode does not support --cr-mode=subset".into(),
                 ));
             }
-            let mut s = c.solver(&self.options.solve)?;
+            c.sync(&mut self.solver, &self.options.solve)?;
+            let s = self.solver.as_mut().expect("sync leaves a solver");
             s.set_time_limit(self.time_limit);
-            self.solver = Some(s);
-            return Ok(self.solver.as_mut().expect("the solver was just created"));
+            return Ok(s);
         }
         let pending = std::mem::take(&mut self.pending);
         match &mut self.solver {

@@ -4,6 +4,13 @@
 //! them), the answer sets of the session equal those of a fresh one-shot `Control` over
 //! the same accumulated statements, with each guard replaced by what its value means
 //! (`True`: a fact, `Free`: a choice, `False` or released: nothing).
+//!
+//! Two generators, any rules (positive cycles within and across steps) and rules
+//! without positive cycles, each with and without weak constraints (then the optimal
+//! models and their costs must agree). The session's growing solver must follow every
+//! step: it is built once, at the first solve call. A third setting leaves one
+//! predicate undeclared, so that normal atoms get rules in several steps; it compares
+//! the growing solver with a plain one built at every call.
 
 use aspire_engine::{Control, ExternalValue, Options, Part, Symbol};
 
@@ -33,8 +40,23 @@ const BASE: &str = "d(1..3).\n#show p/1. #show q/1. #show r/1.\n";
 /// step see their atoms (and keep `not p(X)`) even when only a later step defines them.
 const OPEN: &str = "#external p(X) : d(X). #external q(X) : d(X). #external r(X) : d(X).\n";
 
+/// What a generated program may contain.
+#[derive(Clone, Copy, Debug)]
+struct Kind {
+    /// Positive bodies only over predicates before the head's (p < q < r): no positive
+    /// cycles.
+    acyclic: bool,
+    /// Weak constraints in some steps.
+    optimize: bool,
+    /// Only `p` and `q` are external (see [`run`]).
+    closed: bool,
+}
+
 /// One random statement of step `i`, guarded by `g(i)` or not.
-fn statement(rng: &mut Rng, i: usize) -> String {
+fn statement(rng: &mut Rng, i: usize, kind: Kind) -> String {
+    if kind.acyclic {
+        return acyclic_statement(rng, i, kind);
+    }
     let h = rng.pick(&PREDS);
     let b1 = rng.pick(&PREDS);
     let b2 = rng.pick(&PREDS);
@@ -44,7 +66,12 @@ fn statement(rng: &mut Rng, i: usize) -> String {
     } else {
         String::new()
     };
-    match rng.below(6) {
+    match rng.below(if kind.optimize { 7 } else { 6 }) {
+        6 => format!(
+            ":~ {b1}(X){guard}. [{}@{},X,{i}]",
+            1 + rng.below(3),
+            rng.below(2)
+        ),
         0 => format!("{h}({}).", 1 + rng.below(3)),
         1 => format!("{h}(X) :- {b1}(X), {neg}{b2}(X){guard}."),
         2 => format!("{h}(X) :- {b1}(Y), d(X), X != Y, {neg}{b2}(X){guard}."),
@@ -54,25 +81,79 @@ fn statement(rng: &mut Rng, i: usize) -> String {
     }
 }
 
-/// All answer sets (sorted shown atoms), sorted.
+/// A statement of the acyclic generator: a positive body atom's predicate comes
+/// before the head's; `not` may name any predicate.
+fn acyclic_statement(rng: &mut Rng, i: usize, kind: Kind) -> String {
+    let hi = 1 + rng.below(2) as usize;
+    let h = PREDS[hi];
+    let b1 = PREDS[rng.below(hi as u64) as usize];
+    let b2 = rng.pick(&PREDS);
+    let guard = if rng.below(3) > 0 {
+        format!(", g({i})")
+    } else {
+        String::new()
+    };
+    match rng.below(if kind.optimize { 7 } else { 6 }) {
+        0 => format!("{}({}).", rng.pick(&PREDS), 1 + rng.below(3)),
+        1 => format!("{h}(X) :- {b1}(X), not {b2}(X){guard}."),
+        2 => format!("{h}(X) :- {b1}(Y), d(X), X != Y{guard}."),
+        3 => format!("{{ {}(X) }} :- d(X), not {b2}(X){guard}.", rng.pick(&PREDS)),
+        4 => format!(":- {b1}(X), not {b2}(X){guard}."),
+        5 => format!("{}(X) :- d(X), not {b2}(X){guard}.", rng.pick(&PREDS)),
+        _ => format!(
+            ":~ {b2}(X){guard}. [{}@{},X,{i}]",
+            1 + rng.below(3),
+            rng.below(2)
+        ),
+    }
+}
+
+/// All answer sets (sorted shown atoms), sorted; with weak constraints, the optimal
+/// ones, each followed by its costs.
 fn answers(ctl: &mut Control) -> Vec<String> {
-    let mut out = Vec::new();
+    let mut out: Vec<(Vec<i64>, String)> = Vec::new();
     ctl.solve(&[], &mut |c, m| {
         let mut v = c.shown_strings(m);
         v.sort();
-        out.push(v.join(" "));
+        // A level whose weak constraints ground away in one mode but not in the other
+        // shows up as a cost 0: compare the non-zero (priority, cost) pairs.
+        let costs: Vec<i64> = m
+            .priorities
+            .iter()
+            .zip(&m.costs)
+            .filter(|(_, c)| **c != 0)
+            .flat_map(|(&p, &c)| [i64::from(p), c])
+            .collect();
+        out.push((costs, v.join(" ")));
         true
     })
     .expect("solves");
+    // optN reports improving models before the optimal ones.
+    if let Some(best) = out.iter().map(|o| o.0.clone()).min() {
+        out.retain(|o| o.0 == best);
+    }
+    let mut out: Vec<String> = out
+        .into_iter()
+        .map(|(c, m)| {
+            if c.is_empty() {
+                m
+            } else {
+                format!("{m} {c:?}")
+            }
+        })
+        .collect();
     out.sort();
+    out.dedup();
     out
 }
 
 fn all_models() -> Options {
-    Options {
+    let mut o = Options {
         models: 0,
         ..Options::default()
-    }
+    };
+    o.solve.opt_mode = aspire_solve::OptMode::OptN;
+    o
 }
 
 fn one_shot(statements: &[String], guards: &[ExternalValue]) -> Vec<String> {
@@ -106,27 +187,43 @@ fn guard(ctl: &mut Control, j: usize) -> Symbol {
         .function_str("g", &[Symbol::int(j as i32)], false)
 }
 
-fn run(seed: u64) {
+/// Runs one random session; returns the number of solve calls and of solver builds
+/// of its growing solver. With `kind.closed` only `p` and `q` are declared external, so
+/// that `r` gets rules in several steps as a normal atom; the grounder then treats a
+/// `not r(X)` before any rule for `r` as true, which one-shot grounding does not, and
+/// the reference is a session with a plain solver per call instead.
+fn run(seed: u64, kind: Kind) -> (u32, u32) {
     let mut rng = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
-    let mut ctl = Control::new(all_models());
-    ctl.set_cumulative(true);
-    ctl.add_text("base.lp", &format!("{BASE}{OPEN}"));
-    ctl.ground().expect("base grounds");
+    let open = if kind.closed {
+        "#external p(X) : d(X). #external q(X) : d(X).\n"
+    } else {
+        OPEN
+    };
+    let mut ctls = [Control::new(all_models()), Control::new(all_models())];
+    for (c, ctl) in ctls.iter_mut().enumerate() {
+        ctl.set_cumulative(true);
+        ctl.set_growing_solver(c == 0);
+        ctl.add_text("base.lp", &format!("{BASE}{open}"));
+        ctl.ground().expect("base grounds");
+    }
     let mut statements: Vec<String> = Vec::new();
     // The value of guard g(i) of each step so far (a released guard stays released).
     let mut guards: Vec<ExternalValue> = Vec::new();
     let steps = 1 + rng.below(5) as usize;
+    let mut solves = 0;
     for i in 0..steps {
         let mut text = format!("#program s{i}.\n#external g({i}).\n");
         for _ in 0..1 + rng.below(3) {
-            let s = statement(&mut rng, i);
+            let s = statement(&mut rng, i, kind);
             text.push_str(&s);
             text.push('\n');
             statements.push(s);
         }
-        ctl.add_text(&format!("s{i}.lp"), &text);
-        let p = part(&mut ctl, &format!("s{i}"), Vec::new());
-        ctl.ground_parts(&[p]).expect("the step grounds");
+        for ctl in &mut ctls {
+            ctl.add_text(&format!("s{i}.lp"), &text);
+            let p = part(ctl, &format!("s{i}"), Vec::new());
+            ctl.ground_parts(&[p]).expect("the step grounds");
+        }
         guards.push(ExternalValue::False);
         // The new guard on, some old ones to another value.
         for (j, value) in guards.iter_mut().enumerate() {
@@ -144,28 +241,89 @@ fn run(seed: u64) {
                     _ => continue,
                 }
             };
-            let g = guard(&mut ctl, j);
-            assert!(
-                ctl.assign_external(g, v).expect("assigns"),
-                "g({j}) is an atom"
-            );
+            for ctl in &mut ctls {
+                let g = guard(ctl, j);
+                assert!(
+                    ctl.assign_external(g, v).expect("assigns"),
+                    "g({j}) is an atom"
+                );
+            }
             *value = v;
         }
-        let got = answers(&mut ctl);
-        let want = one_shot(&statements, &guards);
+        // Closing an external's definition changes no answer set (a later rule for it
+        // still counts).
+        if kind.closed && rng.below(2) == 0 {
+            let name = rng.pick(&["p", "q"]);
+            let x = Symbol::int(1 + rng.below(3) as i32);
+            for ctl in &mut ctls {
+                let a = ctl.symbols_mut().function_str(name, &[x], false);
+                ctl.close_external(a);
+            }
+        }
+        let got = answers(&mut ctls[0]);
+        let want = if kind.closed {
+            answers(&mut ctls[1])
+        } else {
+            one_shot(&statements, &guards)
+        };
         assert_eq!(
             got,
             want,
-            "seed {seed}, step {i}\nstatements:\n{}\nguards: {guards:?}",
+            "seed {seed}, step {i} ({kind:?})\nstatements:\n{}\nguards: {guards:?}",
             statements.join("\n")
         );
+        // A second call without changes sees the same answer sets.
+        if rng.below(4) == 0 {
+            assert_eq!(answers(&mut ctls[0]), got, "seed {seed}, step {i}, again");
+            solves += 1;
+        }
+        solves += 1;
     }
+    (solves, ctls[0].solver_rebuilds())
 }
 
 #[test]
 fn cumulative_sessions_equal_one_shot_grounding() {
-    for seed in 0..300 {
-        run(seed);
+    for acyclic in [false, true] {
+        for optimize in [false, true] {
+            let kind = Kind {
+                acyclic,
+                optimize,
+                closed: false,
+            };
+            let (mut solves, mut builds) = (0, 0);
+            for seed in 0..300 {
+                let (s, b) = run(seed, kind);
+                solves += s;
+                builds += b;
+                // The first solve call builds the solver; later ones only extend it.
+                assert_eq!(
+                    b, 1,
+                    "seed {seed} ({kind:?}): {b} builds in {s} solve calls"
+                );
+            }
+            println!("{kind:?}: {solves} solve calls, {builds} solver builds");
+        }
+    }
+}
+
+#[test]
+fn the_growing_solver_equals_a_plain_one_on_normal_atoms_defined_in_several_steps() {
+    for optimize in [false, true] {
+        let kind = Kind {
+            acyclic: false,
+            optimize,
+            closed: true,
+        };
+        let (mut solves, mut builds) = (0, 0);
+        for seed in 0..300 {
+            let (s, b) = run(seed, kind);
+            solves += s;
+            builds += b;
+        }
+        // A normal atom of an earlier step that gets rules makes the engine rebuild
+        // the solver.
+        println!("{kind:?}: {solves} solve calls, {builds} solver builds");
     }
 }
 
