@@ -1,9 +1,10 @@
 //! Per-step reasoning latency of the agent: the six scenarios, and corridor worlds.
 //!
-//! `cargo run --release -p aspire-agent --example latency [--incremental] [R B max_len]...`
+//! `cargo run --release -p aspire-agent --example latency [--incremental|--growing] [R B max_len]...`
 //! prints, per run, the number of reasoning steps and the median / slowest step
 //! (grounding + solving of the step's reasoning call), and whether the goal was
-//! reached. `--incremental` reasons with one incremental session per run (each step
+//! reached. `--growing` is `--incremental` with one growing solver per session.
+//! `--incremental` reasons with one incremental session per run (each step
 //! grounds only its new parts) instead of grounding the whole program at every step.
 use aspire_agent::corridor::Corridor;
 
@@ -48,7 +49,8 @@ fn report(name: &str, t: &aspire_agent::Trace) {
 
 fn main() {
     let config = aspire_agent::session::Config {
-        incremental: std::env::args().any(|a| a == "--incremental"),
+        incremental: std::env::args().any(|a| a == "--incremental" || a == "--growing"),
+        growing_solver: std::env::args().any(|a| a == "--growing"),
         ..Default::default()
     };
     let args: Vec<u32> = std::env::args()

@@ -27,13 +27,25 @@
 //! the TI statics of a new activity (`activity_component/3`, `activity_length/2`,
 //! `activity_goal/2`, rules 55-66, then the history's facts). These are declared
 //! `#external` where their domain is first needed (`occurs` and `impossible` of every
-//! action in `step(t)`, the statics over their sorts in `base`, for the names not
-//! recorded when the session starts, `aspire_first_name` on), so the grounder
-//! instantiates every rule over them and keeps `not occurs(A, I)`; in cumulative mode an
-//! external with rules is defined by its rules, one without is false. A statement of a
-//! step part with a static head (`immediate_child_activity`, derived from
-//! `current_action_index`) gets the same treatment: its head is declared external in
-//! `base` over the statement's body without time.
+//! action in `step(t)`, the statics over their sorts in `base`, positions up to
+//! `max_len + 1` as rule 63 can derive), so the grounder instantiates every rule over
+//! them and keeps `not occurs(A, I)`; in cumulative mode an external with rules is
+//! defined by its rules, one without is false. A statement of a step part with a
+//! static head (`immediate_child_activity`, derived from `current_action_index`) gets
+//! the same treatment: its head is declared external in `base` over the statement's
+//! body without time.
+//!
+//! # Atoms that every step defines anew
+//! An atom that the AIA rules of every step define (`unobserved(A, I)` of a past step,
+//! `some_action_occurred(I)`, `has_component(AN, K)`) gets new rules at each step while
+//! the old ones drop out with their guard. The engine's growing solver (one solver per
+//! session, `Control::set_growing_solver`) can follow that only for external atoms:
+//! `unobserved/2` (shown, read by the agent) is declared external in `step(t)`, and the
+//! *now-local* predicates, defined and read only by statements of the now part and not
+//! shown, get the step as a last argument there ([`rename_now_local`]), so that each
+//! step has atoms of its own. So do the statics of every activity name, not only of
+//! the names not yet recorded (rule 63 instantiates for any name the grounder cannot
+//! rule out).
 //!
 //! # Invariants
 //! - Grounding `base`, then `step(0..H)`, then `now(k)` yields, after the release of
@@ -52,9 +64,6 @@ use aspire_syntax::ast::{
     LiteralKind, Program, ProgramDecl, Sign, Statement, StatementKind, Term, TermKind,
 };
 
-/// The constant that holds the first activity name not recorded when a session starts
-/// (the statics of the names before it are facts of the history).
-pub const FIRST_NAME: &str = "aspire_first_name";
 /// The parameter of the step part (a constant no domain uses).
 pub const STEP_PARAM: &str = "aspire_t";
 /// The parameter of the current-step part.
@@ -68,13 +77,14 @@ const DECLARATIONS: &str = "\
 step(aspire_t).
 #external occurs(A,aspire_t) : action(A).
 #external impossible(A,aspire_t) : action(A).
+#external unobserved(PEA,aspire_t) : physical_exogenous_action(PEA).
 #program now(aspire_k).
 #external current_step(aspire_k).
 explaining(aspire_k).
 #program base.
-#external activity_component(AN,K,PAA) : activity_name(AN), AN >= aspire_first_name, index(K), K > 0, physical_agent_action(PAA).
-#external activity_length(AN,K) : activity_name(AN), AN >= aspire_first_name, index(K), K > 0.
-#external activity_goal(AN,G) : activity_name(AN), AN >= aspire_first_name, possible_goal(G).
+#external activity_component(AN,K,PAA) : activity_name(AN), K = 1..max_len+1, physical_agent_action(PAA).
+#external activity_length(AN,K) : activity_name(AN), K = 1..max_len+1.
+#external activity_goal(AN,G) : activity_name(AN), possible_goal(G).
 ";
 
 /// A predicate: name, arity, classical negation.
@@ -139,6 +149,7 @@ pub fn split(mind: &Program, aia_start: usize, symbols: &SymbolTable) -> Result<
     let declared: HashSet<Pred> = [
         ("occurs", 2),
         ("impossible", 2),
+        ("unobserved", 2),
         ("activity_component", 3),
         ("activity_length", 2),
         ("activity_goal", 2),
@@ -200,6 +211,8 @@ pub fn split(mind: &Program, aia_start: usize, symbols: &SymbolTable) -> Result<
     let mut now = Vec::new();
     let mut past = Vec::new();
     let mut declare = Vec::new();
+    // Whether each statement goes (only) to the now part.
+    let mut places_of: Vec<bool> = Vec::with_capacity(n);
     for (i, st) in mind.statements.iter().enumerate() {
         let text = || aspire_syntax::print::display(st, symbols.strings()).to_string();
         let place = match places[i].take() {
@@ -224,6 +237,7 @@ pub fn split(mind: &Program, aia_start: usize, symbols: &SymbolTable) -> Result<
                 time.place(st).map_err(|e| format!("{e}: {}", text()))?
             }
         };
+        places_of.push(matches!(place, Place::Now(_)));
         match place {
             Place::Base => base.push(st.clone()),
             Place::StepAt(c) => at.push((c, st.clone())),
@@ -282,6 +296,7 @@ pub fn split(mind: &Program, aia_start: usize, symbols: &SymbolTable) -> Result<
         }),
     };
     let span = mind.statements.first().map(|s| s.span).unwrap_or_default();
+    rename_now_local(mind, &places_of, &mut now, &declared, now_param);
     out.statements.extend(base);
     out.statements.extend(declare);
     out.statements.push(decl(step_name, vec![step_param], span));
@@ -735,6 +750,100 @@ fn add_binding(st: &mut Statement, v: StrId, value: Term) {
         kind: TermKind::Var(v),
     };
     add_test(st, var, value);
+}
+
+/// Gives the *now-local* predicates the current step as a last argument in the
+/// statements of the now part: a predicate that only statements of the now part define
+/// and read (not declared, not shown). Without it such an atom (`some_action_occurred`,
+/// `has_component`, rules 61 and 65) would get rules at every step, which the engine's
+/// growing solver can only follow for external atoms; with it each step has atoms of
+/// its own, as the CR-rule names do ([`rename_cr`]), and the atoms of a released step
+/// are false for good.
+fn rename_now_local(
+    mind: &Program,
+    only_now: &[bool],
+    now: &mut [Statement],
+    declared: &HashSet<Pred>,
+    now_param: StrId,
+) {
+    let mut defined: HashSet<Pred> = HashSet::default();
+    let mut elsewhere: HashSet<Pred> = HashSet::default();
+    for (st, &is_now) in mind.statements.iter().zip(only_now) {
+        match &st.kind {
+            StatementKind::Show(aspire_syntax::ast::Show::Signature(sig)) => {
+                elsewhere.insert((sig.name, sig.arity as usize, sig.negated));
+            }
+            // A shown term may read any predicate.
+            StatementKind::Show(aspire_syntax::ast::Show::Term { .. }) => return,
+            _ => {}
+        }
+        let mut touch = |a: &Atom| {
+            if !is_now {
+                elsewhere.insert(pred(a));
+            }
+        };
+        heads(st, &mut |a| {
+            touch(a);
+            if is_now {
+                defined.insert(pred(a));
+            }
+        });
+        body_atoms(st, &mut |a, _| touch(a));
+    }
+    let local: HashSet<Pred> = defined
+        .into_iter()
+        .filter(|p| !elsewhere.contains(p) && !declared.contains(p))
+        .collect();
+    if local.is_empty() {
+        return;
+    }
+    for st in now {
+        atoms_mut(st, &mut |a| {
+            if local.contains(&pred(a)) {
+                let sp = a.span;
+                a.args.push(constant(now_param, sp));
+            }
+        });
+    }
+}
+
+/// Calls `f` on every atom of `st`: head, body, conditions, aggregate elements.
+fn atoms_mut(st: &mut Statement, f: &mut dyn FnMut(&mut Atom)) {
+    fn lit(l: &mut Literal, f: &mut dyn FnMut(&mut Atom)) {
+        if let LiteralKind::Atom(a) = &mut l.kind {
+            f(a);
+        }
+    }
+    fn cond(c: &mut aspire_syntax::ast::ConditionalLiteral, f: &mut dyn FnMut(&mut Atom)) {
+        lit(&mut c.literal, f);
+        c.condition.iter_mut().for_each(|l| lit(l, f));
+    }
+    if let Some(body) = body_of_mut(st) {
+        for b in body {
+            match b {
+                BodyLiteral::Literal(l) => lit(l, f),
+                BodyLiteral::Conditional(c) => cond(c, f),
+                BodyLiteral::Aggregate(a) => {
+                    for e in &mut a.elements {
+                        e.condition.iter_mut().for_each(|l| lit(l, f));
+                    }
+                }
+                BodyLiteral::Set(s) => s.elements.iter_mut().for_each(|c| cond(c, f)),
+            }
+        }
+    }
+    let head = match &mut st.kind {
+        StatementKind::Rule(r) => &mut r.head,
+        StatementKind::CrRule(r) => &mut r.head,
+        _ => return,
+    };
+    match head {
+        Head::Empty => {}
+        Head::Literal(l) => lit(l, f),
+        Head::Disjunction(cs) => cs.iter_mut().for_each(|c| cond(c, f)),
+        Head::Choice(s) => s.elements.iter_mut().for_each(|c| cond(c, f)),
+        Head::Aggregate(a) => a.elements.iter_mut().for_each(|e| cond(&mut e.literal, f)),
+    }
 }
 
 /// Gives a named CR-rule the step variable `v` as a last name argument.

@@ -26,7 +26,7 @@ use crate::domain::Knowledge;
 use crate::history::History;
 use crate::parts::{self, Split};
 use crate::reason::{self, Decision, StepStats};
-use aspire_engine::{Control, ExternalValue, Options, Part, Symbol};
+use aspire_engine::{Control, ExternalValue, Options, Part, Symbol, SymbolRef};
 use std::fmt::Write as _;
 use std::time::Instant;
 
@@ -42,6 +42,11 @@ pub struct Config {
     /// makes every step's program bigger; a session without spare names is made anew
     /// when an activity starts). [default 0] [range 0..]
     pub spare_names: u32,
+    /// In incremental mode, keep one growing solver per session (learnt clauses kept,
+    /// see `aspire_engine`'s `cumulative` module) instead of building the solver from
+    /// the live program at every step. [default false: slower on the robot's scenarios,
+    /// see docs/PERFORMANCE.md, "Agent"]
+    pub growing_solver: bool,
 }
 
 /// The reasoner of one run: incremental when the mind splits, one-shot otherwise.
@@ -94,8 +99,8 @@ impl Reasoner {
             self.session = Some(Session::new(
                 split,
                 max_len,
-                needed,
                 needed + self.config.spare_names,
+                self.config.growing_solver,
             ));
         }
         let session = self.session.as_mut().expect("the session was just made");
@@ -121,22 +126,26 @@ pub struct Session {
     /// Whether `base` is grounded.
     started: bool,
     calls: u32,
+    /// The atoms of the session already sorted into `closable`.
+    scanned: usize,
+    /// The externals over time (`occurs/2`, `impossible/2`), by time, not closed yet.
+    closable: std::collections::BTreeMap<i32, Vec<Symbol>>,
 }
 
 impl Session {
-    /// A session over `split` with activity names `1..=max_name`, of which those
-    /// before `first_name` are recorded in the history.
-    pub fn new(split: &Split, max_len: u32, first_name: u32, max_name: u32) -> Session {
+    /// A session over `split` with activity names `1..=max_name`; with one growing
+    /// solver if `growing_solver`.
+    pub fn new(split: &Split, max_len: u32, max_name: u32, growing_solver: bool) -> Session {
         let options = Options {
             consts: vec![
                 ("max_len".into(), max_len.to_string()),
                 ("max_name".into(), max_name.to_string()),
-                (parts::FIRST_NAME.into(), first_name.to_string()),
             ],
             ..Options::default()
         };
         let mut ctl = Control::with_symbols(options, split.symbols.clone());
         ctl.set_cumulative(true);
+        ctl.set_growing_solver(growing_solver);
         ctl.add_ast(&split.program);
         ctl.add_text("<mind parts>", split.declarations);
         Session {
@@ -149,6 +158,44 @@ impl Session {
             guard: None,
             started: false,
             calls: 0,
+            scanned: 0,
+            closable: std::collections::BTreeMap::new(),
+        }
+    }
+
+    /// Closes the definitions of the externals over the steps before `k`: no later
+    /// reasoning step gives them rules (the AIA rules define the agent's occurrences and
+    /// the impossibilities from the current step on, the history of a past step is
+    /// grounded once), so the engine's solver can fix their consequences for good
+    /// (`Control::close_external`). Occurrences of exogenous actions stay open: each
+    /// step's diagnosis (rule 39) may assume them at any past step.
+    fn close_past(&mut self, knowledge: &Knowledge, k: u32) {
+        let names = &self.ctl.program().atom_names;
+        let t = self.ctl.symbols();
+        for &(_, s) in &names[self.scanned..] {
+            if let SymbolRef::Fun {
+                name,
+                args,
+                negative: false,
+            } = t.get(s)
+                && match (t.str(name), args.len()) {
+                    // Rule 39 may explain any past step by an exogenous action, anew at
+                    // every step: those occurrences stay open.
+                    ("occurs", 2) => !knowledge.exogenous_actions.contains(&t.to_string(args[0])),
+                    ("impossible", 2) => true,
+                    _ => false,
+                }
+                && let Some(i) = args.last().and_then(|a| a.as_int())
+            {
+                self.closable.entry(i).or_default().push(s);
+            }
+        }
+        self.scanned = names.len();
+        let keep = self.closable.split_off(&(k as i32));
+        for (_, atoms) in std::mem::replace(&mut self.closable, keep) {
+            for a in atoms {
+                self.ctl.close_external(a);
+            }
         }
     }
 
@@ -228,6 +275,7 @@ impl Session {
                 self.ctl.diagnostics().render(self.ctl.sources())
             ));
         }
+        self.close_past(knowledge, k);
         let err = |e: aspire_engine::Error| format!("reasoning at step {k}: {e}");
         if let Some(old) = self.guard.take()
             && old != guard

@@ -1,7 +1,8 @@
 //! Incremental reasoning (one cumulative engine session per run, `session.rs`) must
 //! behave like one-shot reasoning (the whole program grounded at every step): the same
 //! actions, results, plans, outcome and final state at every step of the six scenarios,
-//! and an equally good run in a small corridor world.
+//! and an equally good run in a small corridor world; with a solver built at every
+//! step and with one growing solver per session.
 //!
 //! Ties: the two modes ground different (equivalent) programs, so where several answer
 //! sets are optimal they may pick different ones. Diagnoses differ so at a few steps
@@ -20,6 +21,15 @@ fn config(incremental: bool, spare_names: u32) -> Config {
     Config {
         incremental,
         spare_names,
+        growing_solver: false,
+    }
+}
+
+/// Incremental reasoning with one growing solver per session.
+fn growing(spare_names: u32) -> Config {
+    Config {
+        growing_solver: true,
+        ..config(true, spare_names)
     }
 }
 
@@ -61,6 +71,12 @@ fn the_six_scenarios_incrementally() {
                 &inc,
                 &format!("scenario {} (spare names {spare})", i + 1),
             );
+            let inc = run_builtin_with(i, &growing(spare)).expect("incremental run");
+            same(
+                &one_shot,
+                &inc,
+                &format!("scenario {} (spare names {spare}, growing solver)", i + 1),
+            );
         }
     }
 }
@@ -78,6 +94,9 @@ fn a_corridor_incrementally() {
     let b = run_text_with_domain_and("c.toml", &text, c.domain(), &config(true, 0))
         .expect("incremental run");
     equally_good(&a, &b, "corridor R=4 B=2 max_len=10");
+    let b = run_text_with_domain_and("c.toml", &text, c.domain(), &growing(0))
+        .expect("incremental run");
+    equally_good(&a, &b, "corridor R=4 B=2 max_len=10, growing solver");
 }
 
 /// Compares two runs that may break ties differently: the same outcome, number of
