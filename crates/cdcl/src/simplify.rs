@@ -138,7 +138,9 @@ impl Solver {
         let fixed: Vec<Lit> = self.assign.trail[from..].to_vec();
         let old = self.weights.take_touched(&fixed);
         let mut ok = true;
-        for (lits, bound) in old {
+        let temporary = self.weights.temporary;
+        for (lits, bound, temp) in old {
+            self.weights.temporary = temp;
             let mut k = bound as i128;
             let mut terms = Vec::with_capacity(lits.len());
             for (l, w) in lits {
@@ -152,6 +154,7 @@ impl Solver {
                 ok = false;
             }
         }
+        self.weights.temporary = temporary;
         ok
     }
 }

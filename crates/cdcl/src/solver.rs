@@ -482,6 +482,28 @@ impl Solver {
         id
     }
 
+    /// Makes the weight constraints added from now on temporary, until
+    /// [`Solver::end_temporary`]: for definitions that a solve call introduces over
+    /// fresh variables (an optimiser's cardinality constraints), which later calls do
+    /// not need. Removing a definition of a fresh variable keeps the clauses learnt
+    /// from it sound: every model of the rest extends to one with the definition.
+    pub fn begin_temporary(&mut self) {
+        self.weights.temporary = true;
+    }
+
+    /// Removes the temporary weight constraints (at the root) and ends the scope of
+    /// [`Solver::begin_temporary`].
+    pub fn end_temporary(&mut self) {
+        self.backtrack(0);
+        self.weights.temporary = false;
+        self.weights.kill_temporary();
+        // Root facts need no reason (a dead constraint explains nothing).
+        for k in 0..self.assign.trail.len() {
+            let v = self.assign.trail[k].var();
+            self.assign.vars[v.index()].reason = Reason::None;
+        }
+    }
+
     /// Removes propagator `id` for good: its watches go, it is never called again (its
     /// id stays taken). Backtracks to the root first; the caller must know that no
     /// literal of the root level has the propagator as its reason (a propagator guarded

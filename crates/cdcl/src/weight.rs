@@ -42,6 +42,9 @@ pub(crate) struct WeightConstraint {
     /// Removed by root simplification (no literals; its occurrences are dropped the
     /// next time their lists are visited).
     pub(crate) dead: bool,
+    /// Added while the store was temporary: removed by
+    /// [`Solver::end_temporary`](crate::Solver::end_temporary).
+    pub(crate) temporary: bool,
 }
 
 /// All weight constraints, their occurrence lists and the undo log.
@@ -55,6 +58,8 @@ pub(crate) struct WeightStore {
     undo: Vec<(u32, u64, u32)>,
     /// The number of constraints that are not dead.
     pub(crate) live: usize,
+    /// Whether constraints added now are temporary.
+    pub(crate) temporary: bool,
 }
 
 impl WeightStore {
@@ -79,6 +84,7 @@ impl WeightStore {
             slack: total_slack,
             falsified: Vec::new(),
             dead: false,
+            temporary: self.temporary,
         });
         self.live += 1;
         id
@@ -91,7 +97,7 @@ impl WeightStore {
     /// precondition of [`WeightStore::add`]), so they stay as they are: a simplification
     /// after a few new root facts costs what the constraints they touch cost, not what
     /// all constraints cost.
-    pub(crate) fn take_touched(&mut self, fixed: &[Lit]) -> Vec<(Vec<(Lit, u64)>, u64)> {
+    pub(crate) fn take_touched(&mut self, fixed: &[Lit]) -> Vec<(Vec<(Lit, u64)>, u64, bool)> {
         let mut touched: Vec<u32> = Vec::new();
         for &p in fixed {
             for code in [p.code(), (!p).code()] {
@@ -114,9 +120,24 @@ impl WeightStore {
             con.total_slack = 0;
             con.falsified = Vec::new();
             self.live -= 1;
-            out.push((std::mem::take(&mut con.lits), con.bound));
+            out.push((std::mem::take(&mut con.lits), con.bound, con.temporary));
         }
         out
+    }
+
+    /// Kills every temporary constraint (at the root). Their literals stay, so that a
+    /// root literal they implied can still be explained.
+    pub(crate) fn kill_temporary(&mut self) {
+        for con in &mut self.cons {
+            if con.temporary && !con.dead {
+                con.dead = true;
+                con.slack = 0;
+                con.total_slack = 0;
+                con.falsified = Vec::new();
+                self.live -= 1;
+            }
+        }
+        self.undo.clear();
     }
 
     /// Processes `p` (true, at trail position `pos`) for every constraint it falsifies a

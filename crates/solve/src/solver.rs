@@ -386,7 +386,13 @@ impl Solver {
                 self.optimal_consequences(&lits, on_model)
             }
             EnumMode::Brave | EnumMode::Cautious => self.consequences(&lits, on_model),
-            EnumMode::Models if optimize => self.optimize(&lits, on_model),
+            EnumMode::Models if optimize => {
+                // The optimiser's cardinality constraints serve this call only.
+                self.sat.begin_temporary();
+                let summary = self.optimize(&lits, on_model);
+                self.sat.end_temporary();
+                summary
+            }
             EnumMode::Models => self.enumerate(&lits, self.config.models, None, on_model),
         }
     }
