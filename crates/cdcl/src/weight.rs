@@ -47,6 +47,9 @@ pub(crate) struct WeightConstraint {
     pub(crate) temporary: bool,
 }
 
+/// A constraint taken out by [`WeightStore::take_touched`]: literals, bound, temporary.
+pub(crate) type Taken = (Vec<(Lit, u64)>, u64, bool);
+
 /// All weight constraints, their occurrence lists and the undo log.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct WeightStore {
@@ -92,12 +95,12 @@ impl WeightStore {
 
     /// Removes (at the root) the constraints with a literal over a variable of `fixed`,
     /// the literals assigned at the root since the last simplification, returning
-    /// `(literals, bound)` of each, in constraint order. The other constraints have no
+    /// `(literals, bound, temporary)` of each, in constraint order. The other constraints have no
     /// literal assigned at the root (the postcondition of every simplification, and the
     /// precondition of [`WeightStore::add`]), so they stay as they are: a simplification
     /// after a few new root facts costs what the constraints they touch cost, not what
     /// all constraints cost.
-    pub(crate) fn take_touched(&mut self, fixed: &[Lit]) -> Vec<(Vec<(Lit, u64)>, u64, bool)> {
+    pub(crate) fn take_touched(&mut self, fixed: &[Lit]) -> Vec<Taken> {
         let mut touched: Vec<u32> = Vec::new();
         for &p in fixed {
             for code in [p.code(), (!p).code()] {
