@@ -95,8 +95,8 @@ impl WeightStore {
 
     /// Removes (at the root) the constraints with a literal over a variable of `fixed`,
     /// the literals assigned at the root since the last simplification, returning
-    /// `(literals, bound, temporary)` of each, in constraint order. The other constraints have no
-    /// literal assigned at the root (the postcondition of every simplification, and the
+    /// `(literals, bound, temporary)` of each, in constraint order. The other
+    /// constraints have no literal assigned at the root (the postcondition of every simplification, and the
     /// precondition of [`WeightStore::add`]), so they stay as they are: a simplification
     /// after a few new root facts costs what the constraints they touch cost, not what
     /// all constraints cost.
