@@ -282,6 +282,19 @@ fn run(seed: u64, kind: Kind) -> (u32, u32) {
     (solves, ctls[0].solver_rebuilds())
 }
 
+/// Runs 300 sessions of `kind`, checks each with `check(seed, solves, builds)`, and
+/// prints the totals.
+fn sessions(kind: Kind, check: impl Fn(u64, u32, u32)) {
+    let (mut solves, mut builds) = (0, 0);
+    for seed in 0..300 {
+        let (s, b) = run(seed, kind);
+        check(seed, s, b);
+        solves += s;
+        builds += b;
+    }
+    println!("{kind:?}: {solves} solve calls, {builds} solver builds");
+}
+
 #[test]
 fn cumulative_sessions_equal_one_shot_grounding() {
     for acyclic in [false, true] {
@@ -291,18 +304,13 @@ fn cumulative_sessions_equal_one_shot_grounding() {
                 optimize,
                 closed: false,
             };
-            let (mut solves, mut builds) = (0, 0);
-            for seed in 0..300 {
-                let (s, b) = run(seed, kind);
-                solves += s;
-                builds += b;
-                // The first solve call builds the solver; later ones only extend it.
+            // The first solve call builds the solver; later ones only extend it.
+            sessions(kind, |seed, s, b| {
                 assert_eq!(
                     b, 1,
                     "seed {seed} ({kind:?}): {b} builds in {s} solve calls"
                 );
-            }
-            println!("{kind:?}: {solves} solve calls, {builds} solver builds");
+            });
         }
     }
 }
@@ -315,15 +323,9 @@ fn the_growing_solver_equals_a_plain_one_on_normal_atoms_defined_in_several_step
             optimize,
             closed: true,
         };
-        let (mut solves, mut builds) = (0, 0);
-        for seed in 0..300 {
-            let (s, b) = run(seed, kind);
-            solves += s;
-            builds += b;
-        }
         // A normal atom of an earlier step that gets rules makes the engine rebuild
-        // the solver.
-        println!("{kind:?}: {solves} solve calls, {builds} solver builds");
+        // the solver: any number of builds is right.
+        sessions(kind, |_, _, _| {});
     }
 }
 
