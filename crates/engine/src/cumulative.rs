@@ -72,7 +72,8 @@ pub(crate) struct Cumulative {
     released: Vec<bool>,
     /// The time the last solver construction (or update) took.
     pub(crate) build_time: std::time::Duration,
-    /// The grounding steps and value changes not yet handed to the solver.
+    /// The grounding steps and value changes not yet handed to the growing solver
+    /// (recorded only while `growing`).
     ops: Vec<Op>,
     /// Whether the session's solver is a growing solver for the live program before
     /// `ops`.
@@ -138,16 +139,22 @@ impl Cumulative {
                 for &h in &r.head {
                     self.rules_of[h.get() as usize] += 1;
                 }
-                step.rules.push(r.clone());
+                if self.growing {
+                    step.rules.push(r.clone());
+                }
                 self.live.rules.push(r);
             }
         }
-        step.minimizes = delta.minimizes.clone();
-        step.projections = delta.projections.clone();
-        step.assumptions = delta.assumptions.clone();
-        step.heuristics = delta.heuristics.clone();
-        step.edges = delta.edges.clone();
-        self.ops.push(Op::Step(Box::new(step)));
+        // Only a growing solver takes the step as it is; a plain one is built from
+        // `live`.
+        if self.growing {
+            step.minimizes = delta.minimizes.clone();
+            step.projections = delta.projections.clone();
+            step.assumptions = delta.assumptions.clone();
+            step.heuristics = delta.heuristics.clone();
+            step.edges = delta.edges.clone();
+            self.ops.push(Op::Step(Box::new(step)));
+        }
         let offset = self.live.minimizes.len();
         self.live
             .cr_minimizes
@@ -197,7 +204,7 @@ impl Cumulative {
 
     /// Makes `atom` false for good and prunes the live rules that mention it.
     pub(crate) fn release(&mut self, atom: Atom) {
-        if !self.is_released(atom) {
+        if self.growing && !self.is_released(atom) {
             self.ops.push(Op::Value(atom, ExternalValue::Release));
         }
         self.prune(atom);
@@ -243,7 +250,9 @@ impl Cumulative {
             self.release(atom);
         } else {
             self.values.insert(atom, value);
-            self.ops.push(Op::Value(atom, value));
+            if self.growing {
+                self.ops.push(Op::Value(atom, value));
+            }
         }
         true
     }
@@ -256,7 +265,9 @@ impl Cumulative {
             return false;
         }
         self.values.remove(&atom);
-        self.ops.push(Op::Close(atom));
+        if self.growing {
+            self.ops.push(Op::Close(atom));
+        }
         true
     }
 
