@@ -22,11 +22,17 @@ pub(crate) struct Level {
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Objective {
     pub(crate) levels: Vec<Level>,
+    /// Counts the changes (additions, prunings): what was built for one version (the
+    /// minimize propagator) is stale for the next. The number of literals is no such
+    /// key: merging a repeated literal changes a weight and not the size, pruning can
+    /// shrink what a later step grows back.
+    pub(crate) version: u64,
 }
 
 impl Objective {
     /// Adds `w·l` at `priority`.
     pub(crate) fn add(&mut self, priority: i32, l: Lit, w: i64) {
+        self.version += 1;
         let i = match self.levels.iter().position(|lv| lv.priority == priority) {
             Some(i) => i,
             None => {
@@ -52,11 +58,11 @@ impl Objective {
     }
 
     /// Drops the literals whose value is fixed (`value` gives `Some` for them): a true
-    /// one's weight moves into the level's offset. Returns whether anything changed.
+    /// one's weight moves into the level's offset.
     /// A multi-shot objective collects the soft literals of every step; those of steps
     /// whose rules are gone are false for good and would only lengthen each call's
     /// assumptions.
-    pub(crate) fn prune(&mut self, value: impl Fn(Lit) -> Option<bool>) -> bool {
+    pub(crate) fn prune(&mut self, value: impl Fn(Lit) -> Option<bool>) {
         let mut changed = false;
         for lv in &mut self.levels {
             let before = lv.lits.len();
@@ -72,7 +78,9 @@ impl Objective {
             lv.offset += offset;
             changed |= lv.lits.len() != before;
         }
-        changed
+        if changed {
+            self.version += 1;
+        }
     }
 
     pub(crate) fn is_empty(&self) -> bool {

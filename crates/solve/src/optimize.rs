@@ -36,11 +36,11 @@ use crate::model::{Model, ModelKind, Satisfiability, SolveSummary};
 use crate::solver::Solver;
 
 impl Solver {
-    /// The minimize propagator for the current objective (rebuilt when it grew).
+    /// The minimize propagator for the current objective (rebuilt when it changed).
     fn minimize_prop(&mut self) -> aspire_cdcl::PropId {
-        let size: usize = self.objective.levels.iter().map(|l| l.lits.len()).sum();
-        if let Some((id, n)) = self.minimize {
-            if n == size {
+        let version = self.objective.version;
+        if let Some((id, v)) = self.minimize {
+            if v == version {
                 return id;
             }
             // A stale propagator keeps no bound.
@@ -51,7 +51,7 @@ impl Solver {
         let id = self
             .sat
             .add_propagator(Box::new(MinimizeProp::new(&self.objective)));
-        self.minimize = Some((id, size));
+        self.minimize = Some((id, version));
         id
     }
 

@@ -125,8 +125,8 @@ pub struct Solver {
     pub(crate) ufs_atoms: usize,
     pub(crate) ufs_props: Vec<PropId>,
     pub(crate) objective: Objective,
-    /// The minimize propagator and the objective size it was built for.
-    pub(crate) minimize: Option<(PropId, usize)>,
+    /// The minimize propagator and the objective version it was built for.
+    pub(crate) minimize: Option<(PropId, u64)>,
     pub(crate) program_projection: Option<Vec<Atom>>,
     pub(crate) program_assumptions: Vec<Lit>,
     /// Activation literals of consequence clauses of the running call.
@@ -364,20 +364,14 @@ impl Solver {
         let lits = self.assumption_lits(assumptions);
         let optimize = !self.objective.is_empty() && self.config.opt_mode != OptMode::Ignore;
         if optimize {
+            // Root-fixed literals leave the objective (a pruned objective gets a new
+            // minimize propagator, see `Objective::version`).
             let sat = &self.sat;
-            let pruned = self.objective.prune(|l| match sat.root_value(l) {
+            self.objective.prune(|l| match sat.root_value(l) {
                 Value::True => Some(true),
                 Value::False => Some(false),
                 Value::Unassigned => None,
             });
-            // The minimize propagator is keyed by the objective's size: a pruned
-            // objective needs a new one.
-            if pruned
-                && let Some((id, _)) = self.minimize.take()
-                && let Some(p) = self.sat.propagator_mut::<crate::minimize::MinimizeProp>(id)
-            {
-                p.bound = None;
-            }
         }
         match self.config.enum_mode {
             EnumMode::Brave | EnumMode::Cautious
