@@ -52,7 +52,7 @@
 //!   cover every non-trivial SCC of the live positive dependency graph.
 
 use aspire_cdcl::{Lit, Value};
-use aspire_program::{Atom, ExternalValue};
+use aspire_program::{Atom, ExternalValue, GroundProgram};
 
 use crate::graph::nontrivial_sccs;
 use crate::solver::{AtomState, SolveError, Solver};
@@ -62,11 +62,11 @@ use crate::translate::BodyDesc;
 #[derive(Debug, Default)]
 pub(crate) struct Growing {
     /// The atoms in state `Growing`.
-    pub(crate) grows: Vec<u32>,
+    grows: Vec<u32>,
     /// The open literal of the live support clauses and checks, if any.
-    pub(crate) open: Option<Lit>,
+    open: Option<Lit>,
     /// Whether a step was added or a value changed since the last refresh.
-    pub(crate) dirty: bool,
+    dirty: bool,
     /// The unfounded-set check guarded by the live open literal, if any.
     check: Option<aspire_cdcl::PropId>,
 }
@@ -188,8 +188,7 @@ impl Solver {
 
     /// The non-trivial SCCs of the positive dependency graph of all steps, over the
     /// atoms that need support (not facts, not false at the root, not growing with value
-    /// `True` or `Free`) and the supports whose body
-    /// is not false at the root.
+    /// `True` or `Free`) and the supports whose body is not false at the root.
     fn live_sccs(&self) -> Vec<u32> {
         let n = self.atom_lit.len();
         // A growing atom of value `True` or `Free` needs no support: it is on no cycle.
@@ -226,5 +225,3 @@ impl Solver {
         nontrivial_sccs(&succ).0
     }
 }
-
-use aspire_program::GroundProgram;

@@ -293,15 +293,19 @@ impl Solver {
                 }
             }
         }
-        // Positive dependency graph among the atoms with rules in this step.
+        // Positive dependency graph among the atoms with rules in this step (a growing
+        // solver takes the SCCs of all steps before each solve call instead, and
+        // cannot shift a disjunction, see `growing.rs`).
         let mut succ: Vec<Vec<u32>> = vec![Vec::new(); n as usize + 1];
         for r in &p.rules {
             if r.head.is_empty() {
                 continue;
             }
-            // A growing solver cannot shift a disjunction (`growing.rs`).
-            if growing && r.kind == HeadKind::Disjunctive && r.head.len() > 1 {
-                return Err(SolveError::Growing("a disjunctive head"));
+            if growing {
+                if r.kind == HeadKind::Disjunctive && r.head.len() > 1 {
+                    return Err(SolveError::Growing("a disjunctive head"));
+                }
+                continue;
             }
             for l in r.body.lits() {
                 if l.is_positive()
@@ -443,13 +447,8 @@ impl Solver {
             // earlier step).
             match self.atom_state[a] {
                 AtomState::External(_) if !supportable[a] => continue,
-                // Its support clause is added before the next solve call.
-                AtomState::Growing(_) => {
-                    if let Some(g) = &mut self.growing {
-                        g.dirty = true;
-                    }
-                    continue;
-                }
+                // Its support clause is added before the next solve call (`grown`).
+                AtomState::Growing(_) => continue,
                 _ => self.atom_state[a] = AtomState::Defined,
             }
             if !self.substituted[a] {
