@@ -18,7 +18,6 @@
 //! literal has no reason (level-0 literals are never resolved in analysis), and the root
 //! is propagated again. Propagator state is untouched.
 
-use crate::assign::Reason;
 use crate::lit::Lit;
 use crate::solver::Solver;
 
@@ -40,10 +39,7 @@ impl Solver {
                 return true;
             }
             self.stats.simplifications += 1;
-            for k in 0..self.assign.trail.len() {
-                let v = self.assign.trail[k].var();
-                self.assign.vars[v.index()].reason = Reason::None;
-            }
+            self.clear_root_reasons();
             self.simplify_binaries();
             self.simplify_long();
             let from = self.simplified_trail;

@@ -497,7 +497,17 @@ impl Solver {
         self.backtrack(0);
         self.weights.temporary = false;
         self.weights.kill_temporary();
-        // Root facts need no reason (a dead constraint explains nothing).
+        // A dead constraint explains nothing, and root facts need no reason.
+        self.clear_root_reasons();
+    }
+
+    /// Forgets the reasons of the literals on the trail (at the root: facts for good).
+    pub(crate) fn clear_root_reasons(&mut self) {
+        debug_assert_eq!(
+            self.assign.decision_level(),
+            0,
+            "only root facts lose reasons"
+        );
         for k in 0..self.assign.trail.len() {
             let v = self.assign.trail[k].var();
             self.assign.vars[v.index()].reason = Reason::None;

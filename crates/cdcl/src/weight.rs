@@ -96,8 +96,9 @@ impl WeightStore {
     /// Removes (at the root) the constraints with a literal over a variable of `fixed`,
     /// the literals assigned at the root since the last simplification, returning
     /// `(literals, bound, temporary)` of each, in constraint order. The other
-    /// constraints have no literal assigned at the root (the postcondition of every simplification, and the
-    /// precondition of [`WeightStore::add`]), so they stay as they are: a simplification
+    /// constraints have no literal assigned at the root (the postcondition of every
+    /// simplification, and the precondition of [`WeightStore::add`]), so they stay as
+    /// they are: a simplification
     /// after a few new root facts costs what the constraints they touch cost, not what
     /// all constraints cost.
     pub(crate) fn take_touched(&mut self, fixed: &[Lit]) -> Vec<Taken> {
@@ -114,33 +115,34 @@ impl WeightStore {
         self.undo.clear();
         let mut out = Vec::with_capacity(touched.len());
         for c in touched {
-            let con = &mut self.cons[c as usize];
-            if con.dead {
+            if self.cons[c as usize].dead {
                 continue;
             }
-            con.dead = true;
-            con.slack = 0;
-            con.total_slack = 0;
-            con.falsified = Vec::new();
-            self.live -= 1;
+            self.kill(c);
+            let con = &mut self.cons[c as usize];
             out.push((std::mem::take(&mut con.lits), con.bound, con.temporary));
         }
         out
     }
 
-    /// Kills every temporary constraint (at the root). Their literals stay, so that a
-    /// root literal they implied can still be explained.
+    /// Marks constraint `c` dead (at the root; its occurrences are dropped the next time
+    /// their lists are visited).
+    fn kill(&mut self, c: u32) {
+        let con = &mut self.cons[c as usize];
+        con.dead = true;
+        con.slack = 0;
+        con.total_slack = 0;
+        con.falsified = Vec::new();
+        self.live -= 1;
+    }
+
+    /// Kills every temporary constraint (at the root).
     pub(crate) fn kill_temporary(&mut self) {
-        for con in &mut self.cons {
-            if con.temporary && !con.dead {
-                con.dead = true;
-                con.slack = 0;
-                con.total_slack = 0;
-                con.falsified = Vec::new();
-                self.live -= 1;
+        for c in 0..self.cons.len() {
+            if self.cons[c].temporary && !self.cons[c].dead {
+                self.kill(c as u32);
             }
         }
-        self.undo.clear();
     }
 
     /// Processes `p` (true, at trail position `pos`) for every constraint it falsifies a
