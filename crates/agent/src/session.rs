@@ -126,6 +126,9 @@ pub struct Session {
     /// Whether `base` is grounded.
     started: bool,
     calls: u32,
+    /// Whether the session has a growing solver (the only one that gains from closed
+    /// definitions).
+    growing: bool,
     /// The atoms of the session already sorted into `closable`.
     scanned: usize,
     /// The externals over time (`occurs/2`, `impossible/2`), by time, not closed yet.
@@ -158,6 +161,7 @@ impl Session {
             guard: None,
             started: false,
             calls: 0,
+            growing: growing_solver,
             scanned: 0,
             closable: std::collections::BTreeMap::new(),
         }
@@ -275,7 +279,9 @@ impl Session {
                 self.ctl.diagnostics().render(self.ctl.sources())
             ));
         }
-        self.close_past(knowledge, k);
+        if self.growing {
+            self.close_past(knowledge, k);
+        }
         let err = |e: aspire_engine::Error| format!("reasoning at step {k}: {e}");
         if let Some(old) = self.guard.take()
             && old != guard

@@ -116,22 +116,27 @@ impl Cumulative {
     /// Adds a grounding step (its rules for released atoms are dropped at once).
     pub(crate) fn append(&mut self, delta: &GroundProgram) {
         self.grow(delta.atom_count);
-        let mut step = GroundProgram {
+        // Only a growing solver takes the step as it is (without the pruned rules); a
+        // plain one is built from `live`.
+        let mut step = self.growing.then(|| GroundProgram {
             atom_count: delta.atom_count,
+            minimizes: delta.minimizes.clone(),
+            projections: delta.projections.clone(),
+            assumptions: delta.assumptions.clone(),
+            heuristics: delta.heuristics.clone(),
+            edges: delta.edges.clone(),
             ..GroundProgram::default()
-        };
+        });
         for e in &delta.externals {
-            match e.value {
-                ExternalValue::Release => {
-                    self.prune(e.atom);
-                    step.externals.push(*e);
-                }
-                v => {
-                    if !self.is_released(e.atom) {
-                        self.values.insert(e.atom, v);
-                        step.externals.push(*e);
-                    }
-                }
+            if e.value == ExternalValue::Release {
+                self.prune(e.atom);
+            } else if self.is_released(e.atom) {
+                continue;
+            } else {
+                self.values.insert(e.atom, e.value);
+            }
+            if let Some(st) = &mut step {
+                st.externals.push(*e);
             }
         }
         for r in &delta.rules {
@@ -139,21 +144,14 @@ impl Cumulative {
                 for &h in &r.head {
                     self.rules_of[h.get() as usize] += 1;
                 }
-                if self.growing {
-                    step.rules.push(r.clone());
+                if let Some(st) = &mut step {
+                    st.rules.push(r.clone());
                 }
                 self.live.rules.push(r);
             }
         }
-        // Only a growing solver takes the step as it is; a plain one is built from
-        // `live`.
-        if self.growing {
-            step.minimizes = delta.minimizes.clone();
-            step.projections = delta.projections.clone();
-            step.assumptions = delta.assumptions.clone();
-            step.heuristics = delta.heuristics.clone();
-            step.edges = delta.edges.clone();
-            self.ops.push(Op::Step(Box::new(step)));
+        if let Some(st) = step {
+            self.ops.push(Op::Step(Box::new(st)));
         }
         let offset = self.live.minimizes.len();
         self.live
@@ -301,8 +299,7 @@ impl Cumulative {
         // The growing solver could not follow (or there is none): build one afresh.
         self.rebuilds += 1;
         if self.growing {
-            let externals: Vec<External> = self.sorted_values();
-            self.live.externals = externals;
+            self.live.externals = self.sorted_values();
             let result = Solver::new_growing(&self.live, config);
             self.live.externals.clear();
             if let Ok(s) = result {
@@ -331,12 +328,9 @@ impl Cumulative {
 
     /// A plain solver for the live program with the externals' current values.
     pub(crate) fn solver(&mut self, config: &aspire_solve::SolveConfig) -> Result<Solver, Error> {
-        let mut externals: Vec<(Atom, ExternalValue)> =
-            self.values.iter().map(|(&a, &v)| (a, v)).collect();
-        externals.sort();
         let rules_before = self.live.rules.len();
         self.live.externals.clear();
-        for (a, v) in externals {
+        for External { atom: a, value: v } in self.sorted_values() {
             // An external is defined by its rules (if any) plus the rule of its value:
             // `True` a fact, `Free` a choice, `False` nothing (an external without
             // rules and value `False` is simply an atom without rules).
