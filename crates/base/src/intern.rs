@@ -62,6 +62,36 @@ impl<I: Idx, T: Hash + Eq> Interner<I, T> {
         self.intern(T::from(value))
     }
 
+    /// The id of the value that `key` stands for, inserting `make()` if there is none:
+    /// a lookup that builds no value when it hits (an owned value may allocate).
+    ///
+    /// `key` must hash as the value does (`hash_one(key) == hash_one(&make())`) and
+    /// `is(v)` must hold exactly for the value `make()` would build.
+    pub fn intern_with<K: Hash + ?Sized>(
+        &mut self,
+        key: &K,
+        is: impl Fn(&T) -> bool,
+        make: impl FnOnce() -> T,
+    ) -> I {
+        let hash = self.hasher.hash_one(key);
+        let values = &self.values;
+        if let Some(&id) = self.table.find(hash, |&id| is(&values[id])) {
+            return id;
+        }
+        let value = make();
+        debug_assert_eq!(
+            self.hasher.hash_one(&value),
+            hash,
+            "key hashes as the value"
+        );
+        let id = self.values.push(value);
+        let values = &self.values;
+        let hasher = &self.hasher;
+        self.table
+            .insert_unique(hash, id, |&id| hasher.hash_one(&values[id]));
+        id
+    }
+
     /// The id of `value`, if it was interned.
     pub fn get<Q>(&self, value: &Q) -> Option<I>
     where

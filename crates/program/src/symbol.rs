@@ -150,10 +150,18 @@ pub enum SymbolRef<'a> {
     Sup,
 }
 
-#[derive(Clone, PartialEq, Eq, Hash)]
+#[derive(Clone, PartialEq, Eq)]
 struct FunData {
     name: StrId,
     args: Box<[Symbol]>,
+}
+
+// A function symbol hashes as the pair of its name and argument slice, so that a
+// lookup can hash `(name, &args)` without building the boxed value.
+impl std::hash::Hash for FunData {
+    fn hash<H: std::hash::Hasher>(&self, state: &mut H) {
+        (self.name, &*self.args).hash(state);
+    }
 }
 
 /// Owner of the strings and function symbols that [`Symbol`] handles refer to.
@@ -233,14 +241,14 @@ impl SymbolTable {
         if args.is_empty() {
             return self.constant(name, negative);
         }
-        let data = FunData {
-            name,
-            args: args.into(),
-        };
-        let id = match self.funs.get(&data) {
-            Some(id) => id,
-            None => self.funs.intern(data),
-        };
+        let id = self.funs.intern_with(
+            &(name, args),
+            |d| d.name == name && *d.args == *args,
+            || FunData {
+                name,
+                args: args.into(),
+            },
+        );
         Symbol(((((id.index() as u64) << 1) | negative as u64) << 3) | TAG_FUN)
     }
 
