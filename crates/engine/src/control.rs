@@ -377,6 +377,18 @@ impl Control {
         for &(a, s) in &delta.atom_names {
             self.atom_index.insert(s, a);
         }
+        if self.cumulative.is_none()
+            && self.solver.is_none()
+            && self.pending.is_empty()
+            && self.program.is_empty()
+            && self.program.atom_count == 0
+        {
+            // The first call of a session without a solver (every one-shot run): the
+            // solver will be built from `program`, which is this delta, so it is moved
+            // there and not copied into `pending` as well.
+            append_owned(&mut self.program, delta);
+            return Ok(&self.program);
+        }
         append(&mut self.program, &delta);
         if let Some(c) = &mut self.cumulative {
             c.append(&delta);
