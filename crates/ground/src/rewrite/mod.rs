@@ -59,7 +59,11 @@ pub fn statement(
         other => vec![(other, false)],
     };
     let span = stmt.span;
-    for (kind, cr) in staged {
+    for (mut kind, cr) in staged {
+        if !unpool::needed(&mut kind) {
+            lower_one(kind, cr, span, origin, lw, rules, directives);
+            continue;
+        }
         for kind in unpool::statement(&kind) {
             lower_one(kind, cr, span, origin, lw, rules, directives);
         }

@@ -26,7 +26,43 @@
 //! a :- f(X,1;X,2) = Y.     ⇒  a :- f(X,1) = Y.  a :- f(X,2) = Y.
 //! ```
 
+use super::visit::{self, Visitor};
 use aspire_syntax::ast::*;
+
+/// Whether unpooling would change `kind`: some term has a pool, some atom an argument
+/// pool, or some negated comparison is a chain. Most statements have none of these,
+/// and for them the pass is skipped (it rebuilds every statement it expands).
+pub fn needed(kind: &mut StatementKind) -> bool {
+    struct Finder(bool);
+    impl Visitor for Finder {
+        fn term(&mut self, t: &mut Term) {
+            self.0 |= has_pool(t);
+        }
+        fn atom(&mut self, a: &Atom) {
+            self.0 |= !a.pool.is_empty();
+        }
+        fn literal(&mut self, l: &Literal) {
+            self.0 |= l.sign == Sign::Not
+                && matches!(&l.kind, LiteralKind::Comparison(c) if c.guards.len() > 1);
+        }
+    }
+    let mut f = Finder(false);
+    visit::walk(kind, &mut f);
+    f.0
+}
+
+/// Whether `t` has a pool anywhere inside.
+fn has_pool(t: &Term) -> bool {
+    match &t.kind {
+        TermKind::Pool(_) => true,
+        TermKind::Function { args, .. } | TermKind::Call { args, .. } | TermKind::Tuple(args) => {
+            args.iter().any(has_pool)
+        }
+        TermKind::Unary(_, a) => has_pool(a),
+        TermKind::Binary(_, a, b) | TermKind::Interval(a, b) => has_pool(a) || has_pool(b),
+        _ => false,
+    }
+}
 
 /// The cartesian product of alternatives.
 fn product<T: Clone>(lists: Vec<Vec<T>>) -> Vec<Vec<T>> {

@@ -3,12 +3,38 @@
 //! The constants pass substitutes `#const` values and `#program` parameters wherever a
 //! term may stand; [`statement_terms`] calls a function on each *outermost* term of a
 //! statement (atom arguments, comparison sides, guards, tuples, weights, …), and the
-//! function descends into subterms itself.
+//! function descends into subterms itself. [`walk`] is the same walk with a
+//! [`Visitor`], which also sees every atom and literal (the unpooling pass asks whether
+//! a statement has anything to expand).
 
 use aspire_syntax::ast::*;
 
+/// What a [`walk`] calls: each outermost term, and each atom and literal before its
+/// terms.
+pub trait Visitor {
+    /// An outermost term.
+    fn term(&mut self, t: &mut Term);
+    /// An atom (before its argument terms).
+    fn atom(&mut self, _a: &Atom) {}
+    /// A literal (before its atom or comparison).
+    fn literal(&mut self, _l: &Literal) {}
+}
+
+struct Terms<'f>(&'f mut dyn FnMut(&mut Term));
+
+impl Visitor for Terms<'_> {
+    fn term(&mut self, t: &mut Term) {
+        (self.0)(t)
+    }
+}
+
 /// Calls `f` on every outermost term of `stmt`.
 pub fn statement_terms(stmt: &mut StatementKind, f: &mut dyn FnMut(&mut Term)) {
+    walk(stmt, &mut Terms(f));
+}
+
+/// Walks `stmt` with `v`.
+pub fn walk(stmt: &mut StatementKind, f: &mut dyn Visitor) {
     match stmt {
         StatementKind::Rule(r) => {
             head_terms(&mut r.head, f);
@@ -16,37 +42,37 @@ pub fn statement_terms(stmt: &mut StatementKind, f: &mut dyn FnMut(&mut Term)) {
         }
         StatementKind::CrRule(r) => {
             if let Some(n) = &mut r.name {
-                f(n);
+                f.term(n);
             }
             head_terms(&mut r.head, f);
             body_terms(&mut r.body, f);
             if let Some(w) = &mut r.weight {
-                f(w);
+                f.term(w);
             }
             if let Some(p) = &mut r.priority {
-                f(p);
+                f.term(p);
             }
         }
         StatementKind::Weak(w) => {
             body_terms(&mut w.body, f);
-            f(&mut w.weight);
+            f.term(&mut w.weight);
             if let Some(p) = &mut w.priority {
-                f(p);
+                f.term(p);
             }
-            w.terms.iter_mut().for_each(&mut *f);
+            w.terms.iter_mut().for_each(|t| f.term(t));
         }
         StatementKind::Optimize(o) => {
             for e in &mut o.elements {
-                f(&mut e.weight);
+                f.term(&mut e.weight);
                 if let Some(p) = &mut e.priority {
-                    f(p);
+                    f.term(p);
                 }
-                e.terms.iter_mut().for_each(&mut *f);
+                e.terms.iter_mut().for_each(|t| f.term(t));
                 literals_terms(&mut e.condition, f);
             }
         }
         StatementKind::Show(Show::Term { term, body }) => {
-            f(term);
+            f.term(term);
             body_terms(body, f);
         }
         StatementKind::Show(_) => {}
@@ -61,66 +87,68 @@ pub fn statement_terms(stmt: &mut StatementKind, f: &mut dyn FnMut(&mut Term)) {
             atom_terms(&mut e.atom, f);
             body_terms(&mut e.body, f);
             if let Some(v) = &mut e.value {
-                f(v);
+                f.term(v);
             }
         }
         StatementKind::Heuristic(h) => {
             atom_terms(&mut h.atom, f);
             body_terms(&mut h.body, f);
-            f(&mut h.weight);
+            f.term(&mut h.weight);
             if let Some(p) = &mut h.priority {
-                f(p);
+                f.term(p);
             }
-            f(&mut h.modifier);
+            f.term(&mut h.modifier);
         }
         StatementKind::Edge(e) => {
             for (u, v) in &mut e.pairs {
-                f(u);
-                f(v);
+                f.term(u);
+                f.term(v);
             }
             body_terms(&mut e.body, f);
         }
     }
 }
 
-fn atom_terms(a: &mut Atom, f: &mut dyn FnMut(&mut Term)) {
-    a.args.iter_mut().for_each(&mut *f);
+fn atom_terms(a: &mut Atom, f: &mut dyn Visitor) {
+    f.atom(a);
+    a.args.iter_mut().for_each(|t| f.term(t));
     for alt in &mut a.pool {
-        alt.iter_mut().for_each(&mut *f);
+        alt.iter_mut().for_each(|t| f.term(t));
     }
 }
 
-fn literal_terms(l: &mut Literal, f: &mut dyn FnMut(&mut Term)) {
+fn literal_terms(l: &mut Literal, f: &mut dyn Visitor) {
+    f.literal(l);
     match &mut l.kind {
         LiteralKind::Atom(a) => atom_terms(a, f),
         LiteralKind::Comparison(c) => {
-            f(&mut c.left);
+            f.term(&mut c.left);
             for g in &mut c.guards {
-                f(&mut g.term);
+                f.term(&mut g.term);
             }
         }
         LiteralKind::Boolean(_) => {}
     }
 }
 
-fn literals_terms(ls: &mut [Literal], f: &mut dyn FnMut(&mut Term)) {
+fn literals_terms(ls: &mut [Literal], f: &mut dyn Visitor) {
     for l in ls {
         literal_terms(l, f);
     }
 }
 
-fn cond_terms(c: &mut ConditionalLiteral, f: &mut dyn FnMut(&mut Term)) {
+fn cond_terms(c: &mut ConditionalLiteral, f: &mut dyn Visitor) {
     literal_terms(&mut c.literal, f);
     literals_terms(&mut c.condition, f);
 }
 
-fn guard_terms(g: &mut Option<Guard>, f: &mut dyn FnMut(&mut Term)) {
+fn guard_terms(g: &mut Option<Guard>, f: &mut dyn Visitor) {
     if let Some(g) = g {
-        f(&mut g.term);
+        f.term(&mut g.term);
     }
 }
 
-fn body_terms(body: &mut [BodyLiteral], f: &mut dyn FnMut(&mut Term)) {
+fn body_terms(body: &mut [BodyLiteral], f: &mut dyn Visitor) {
     for b in body {
         match b {
             BodyLiteral::Literal(l) => literal_terms(l, f),
@@ -129,7 +157,7 @@ fn body_terms(body: &mut [BodyLiteral], f: &mut dyn FnMut(&mut Term)) {
                 guard_terms(&mut a.left, f);
                 guard_terms(&mut a.right, f);
                 for e in &mut a.elements {
-                    e.terms.iter_mut().for_each(&mut *f);
+                    e.terms.iter_mut().for_each(|t| f.term(t));
                     literals_terms(&mut e.condition, f);
                 }
             }
@@ -138,7 +166,7 @@ fn body_terms(body: &mut [BodyLiteral], f: &mut dyn FnMut(&mut Term)) {
     }
 }
 
-fn set_terms(s: &mut SetAggregate, f: &mut dyn FnMut(&mut Term)) {
+fn set_terms(s: &mut SetAggregate, f: &mut dyn Visitor) {
     guard_terms(&mut s.left, f);
     guard_terms(&mut s.right, f);
     for e in &mut s.elements {
@@ -146,7 +174,7 @@ fn set_terms(s: &mut SetAggregate, f: &mut dyn FnMut(&mut Term)) {
     }
 }
 
-fn head_terms(h: &mut Head, f: &mut dyn FnMut(&mut Term)) {
+fn head_terms(h: &mut Head, f: &mut dyn Visitor) {
     match h {
         Head::Empty => {}
         Head::Literal(l) => literal_terms(l, f),
@@ -156,7 +184,7 @@ fn head_terms(h: &mut Head, f: &mut dyn FnMut(&mut Term)) {
             guard_terms(&mut a.left, f);
             guard_terms(&mut a.right, f);
             for e in &mut a.elements {
-                e.terms.iter_mut().for_each(&mut *f);
+                e.terms.iter_mut().for_each(|t| f.term(t));
                 cond_terms(&mut e.literal, f);
             }
         }
