@@ -330,7 +330,7 @@ impl Solver {
             self.ensure_atom_var(a);
         }
         // Translate the rules.
-        let mut translated: Vec<Translated> = Vec::new();
+        let mut translated: Vec<Translated> = Vec::with_capacity(p.rules.len());
         for (i, r) in p.rules.iter().enumerate() {
             if r.is_fact() || defined_by[i] {
                 continue;
@@ -660,7 +660,13 @@ impl Solver {
         // the same structure: since atoms may share the literal of their body
         // (`substitute_atoms`), one literal can stand for bodies with different positive
         // dependencies (`a :- p.` and `b :- not q.` with `q ≡ ¬p`).
-        let mut body_index: HashMap<(Lit, u32, bool, Vec<u32>), u32> = HashMap::new();
+        let supports: usize = (1..=n as usize)
+            .filter(|&a| index[a] != u32::MAX)
+            .map(|a| self.supports[a].len())
+            .sum();
+        let mut body_index: HashMap<(Lit, u32, bool, Vec<u32>), u32> =
+            HashMap::with_capacity(supports);
+        bodies.reserve(supports);
         for a in 1..=n as usize {
             if index[a] == u32::MAX {
                 continue;
