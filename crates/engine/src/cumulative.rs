@@ -344,7 +344,10 @@ impl Cumulative {
             }
         }
         let start = std::time::Instant::now();
-        let result = Solver::new(&self.live, config);
+        // The solver is built from the live program after fact propagation (see the
+        // `simplify` module: rules over atoms that ended up without rules, literals of
+        // atoms that became facts).
+        let result = Solver::new(&crate::simplify::propagate(&self.live), config);
         self.build_time = start.elapsed();
         self.live.rules.truncate(rules_before);
         self.live.externals.clear();

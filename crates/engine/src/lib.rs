@@ -9,6 +9,7 @@ pub mod control;
 mod cumulative;
 pub mod loader;
 mod models;
+mod simplify;
 mod solving;
 
 pub use aspire_ground::{Config as GroundConfig, Part};

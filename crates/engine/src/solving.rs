@@ -48,7 +48,10 @@ impl Control {
                 } else {
                     std::borrow::Cow::Borrowed(&self.program)
                 };
-                let mut s = Solver::new(&program, &self.options.solve)
+                // The solver is built from the program after fact propagation (what
+                // later steps add goes to it as it is).
+                let simplified = crate::simplify::propagate(&program);
+                let mut s = Solver::new(&simplified, &self.options.solve)
                     .map_err(|e| Error::Solve(e.to_string()))?;
                 s.set_time_limit(self.time_limit);
                 self.solver = Some(s);

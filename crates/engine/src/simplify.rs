@@ -1,0 +1,494 @@
+//! Fact propagation on a ground program: the copy a plain cumulative solver is built
+//! from.
+//!
+//! # The idea
+//! A one-shot grounding only instantiates rules whose positive bodies can be true, and
+//! drops body literals that are facts. A cumulative session cannot: a step is grounded
+//! while later steps may still add rules for its atoms (the externals), so it keeps
+//! rules over atoms that turn out to have no rules at all, and literals over atoms
+//! that later become facts. Before a plain solver is built from the live program,
+//! [`propagate`] does what the one-shot grounder would have done, to a fixpoint:
+//!
+//! - an atom with no rules (and no `Free` external value) is false;
+//! - a rule with a false positive body literal, or a negative literal of a true atom,
+//!   is dropped; so is a disjunctive rule with a true head atom (it is satisfied);
+//! - true literals leave bodies; a normal rule with one head atom and a body left empty
+//!   makes its head true;
+//! - true atoms are stated as facts, and leave choice heads.
+//!
+//! External atoms are open: never false for want of rules (a later step may define
+//! them, or give them a value), and the rules with one in the head stay as they are,
+//! since whether an external has rules decides whether it is free.
+//!
+//! Each step keeps the answer sets: true atoms here are facts or derived from facts by
+//! definite rules, so they are in every answer set (and in every model a minimality
+//! check compares with); false atoms are in none. Weight bodies are kept as they are
+//! (they still count as support for their heads). Minimize statements, assumptions,
+//! heuristics and edges name atoms, which all keep their numbers.
+//!
+//! The cost is linear in the size of the program, and much less than the solver's
+//! translation of the rules it removes.
+
+use aspire_program::{Atom, AtomLit, Body, GroundProgram, HeadKind, Rule};
+use std::borrow::Cow;
+
+/// The truth of an atom known so far.
+#[derive(Copy, Clone, PartialEq, Eq)]
+enum Truth {
+    Open,
+    True,
+    False,
+}
+
+/// A walk over `(key, rule)` pairs, calling its argument on each.
+type Pairs<'a> = &'a dyn Fn(&mut dyn FnMut(usize, u32));
+
+/// Lists of rule indices by key, in one array (compressed sparse rows).
+struct Rows {
+    start: Vec<u32>,
+    items: Vec<u32>,
+}
+
+impl Rows {
+    /// The rows of `pairs` (key, rule), keys below `n`; `pairs` is called twice.
+    fn build(n: usize, pairs: Pairs<'_>) -> Rows {
+        let mut start = vec![0u32; n + 1];
+        pairs(&mut |k, _| start[k + 1] += 1);
+        for i in 0..n {
+            start[i + 1] += start[i];
+        }
+        let mut fill = start.clone();
+        let mut items = vec![0u32; start[n] as usize];
+        pairs(&mut |k, r| {
+            items[fill[k] as usize] = r;
+            fill[k] += 1;
+        });
+        Rows { start, items }
+    }
+
+    fn row(&self, k: usize) -> std::ops::Range<usize> {
+        self.start[k] as usize..self.start[k + 1] as usize
+    }
+}
+
+/// The propagation state.
+struct Prop<'p> {
+    rules: &'p [Rule],
+    truth: Vec<Truth>,
+    /// Whether each atom is external (open: see the module doc).
+    open: Vec<bool>,
+    /// The number of live rules with each atom in the head.
+    supports: Vec<u32>,
+    /// The rules with each literal in their normal body (by `lit_index`).
+    occurs: Rows,
+    /// The rules with each atom in the head.
+    heads: Rows,
+    alive: Vec<bool>,
+    /// Rules never dropped: facts, and rules with an external atom in the head.
+    kept: Vec<bool>,
+    /// Rules whose body became true and made their single head atom true.
+    derived: Vec<bool>,
+    /// The body literals of each normal rule not known true yet.
+    open_lits: Vec<u32>,
+    queue: Vec<Atom>,
+}
+
+fn lit_index(l: AtomLit) -> usize {
+    2 * l.atom().get() as usize + usize::from(!l.is_positive())
+}
+
+impl Prop<'_> {
+    fn set(&mut self, a: Atom, t: Truth) -> bool {
+        let i = a.get() as usize;
+        if self.truth[i] != Truth::Open {
+            return false;
+        }
+        self.truth[i] = t;
+        self.queue.push(a);
+        true
+    }
+
+    fn kill(&mut self, r: usize) {
+        if !self.alive[r] || self.kept[r] {
+            return;
+        }
+        self.alive[r] = false;
+        for &h in &self.rules[r].head {
+            let i = h.get() as usize;
+            self.supports[i] -= 1;
+            if self.supports[i] == 0 && !self.open[i] {
+                self.set(h, Truth::False);
+            }
+        }
+    }
+
+    /// A literal of normal body `r` became true.
+    fn body_lit_true(&mut self, r: usize) {
+        if !self.alive[r] {
+            return;
+        }
+        self.open_lits[r] -= 1;
+        let rule = &self.rules[r];
+        if self.open_lits[r] == 0 && rule.kind == HeadKind::Disjunctive && rule.head.len() == 1 {
+            let h = rule.head[0];
+            if self.set(h, Truth::True) {
+                self.derived[r] = true;
+            }
+        }
+    }
+
+    fn run(&mut self) {
+        while let Some(a) = self.queue.pop() {
+            let t = self.truth[a.get() as usize];
+            let (holds, fails) = match t {
+                Truth::True => (a.pos(), a.neg()),
+                Truth::False => (a.neg(), a.pos()),
+                Truth::Open => unreachable!("only decided atoms are queued"),
+            };
+            for k in self.occurs.row(lit_index(fails)) {
+                self.kill(self.occurs.items[k] as usize);
+            }
+            for k in self.occurs.row(lit_index(holds)) {
+                self.body_lit_true(self.occurs.items[k] as usize);
+            }
+            if t == Truth::True {
+                for k in self.heads.row(a.get() as usize) {
+                    let r = self.heads.items[k] as usize;
+                    if self.rules[r].kind == HeadKind::Disjunctive {
+                        self.kill(r);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Whether the output differs from the input.
+    fn changed(&self) -> bool {
+        self.rules.iter().enumerate().any(|(r, rule)| {
+            if !self.alive[r] {
+                return true;
+            }
+            if self.kept[r] {
+                return false;
+            }
+            let body_len = match &rule.body {
+                Body::Normal(ls) => ls.len() as u32,
+                Body::Weight { .. } => 0,
+            };
+            self.open_lits[r] < body_len
+                || (rule.kind == HeadKind::Choice
+                    && rule
+                        .head
+                        .iter()
+                        .any(|h| self.truth[h.get() as usize] == Truth::True))
+        })
+    }
+}
+
+/// Whether propagation would find nothing: no body literal and no choice head atom
+/// is over a fact, and no body literal over an atom without rules (that is not
+/// external). A grounder's one-shot output is often like this; the check is two plain
+/// passes over the rules, cheaper than building the occurrence lists.
+fn nothing_to_do(p: &GroundProgram, open: &[bool]) -> bool {
+    // 0: no rules, 1: rules, 2: a fact.
+    let mut status = vec![0u8; open.len()];
+    for rule in &p.rules {
+        if rule.is_fact() {
+            status[rule.head[0].get() as usize] = 2;
+        } else {
+            for &h in &rule.head {
+                let s = &mut status[h.get() as usize];
+                *s = (*s).max(1);
+            }
+        }
+    }
+    p.rules.iter().all(|rule| {
+        let over = |a: Atom| {
+            let i = a.get() as usize;
+            status[i] == 2 || (status[i] == 0 && !open[i])
+        };
+        if rule.is_fact() {
+            return true;
+        }
+        if rule.kind == HeadKind::Choice && rule.head.iter().any(|&h| status[h.get() as usize] == 2)
+        {
+            return false;
+        }
+        match &rule.body {
+            Body::Normal(ls) => !ls.iter().any(|l| over(l.atom())),
+            Body::Weight { .. } => true,
+        }
+    })
+}
+
+/// The program `p` after fact propagation (see the module doc); `p` itself when
+/// propagation changes nothing. Its externals are kept and stay open (never false
+/// here, whatever their value), and so do the rules with an external atom in the head.
+pub(crate) fn propagate(p: &GroundProgram) -> Cow<'_, GroundProgram> {
+    let n = p.atom_count as usize + 1;
+    let mut open = vec![false; n];
+    // An external atom is open whatever its value: a later step may give it rules or
+    // another value, and the solver built from this program must follow.
+    for e in &p.externals {
+        open[e.atom.get() as usize] = true;
+    }
+    if nothing_to_do(p, &open) {
+        return Cow::Borrowed(p);
+    }
+    let occurs = Rows::build(2 * n, &|f| {
+        for (r, rule) in p.rules.iter().enumerate() {
+            if let Body::Normal(ls) = &rule.body {
+                for &l in ls {
+                    f(lit_index(l), r as u32);
+                }
+            }
+        }
+    });
+    let heads = Rows::build(n, &|f| {
+        for (r, rule) in p.rules.iter().enumerate() {
+            for &h in &rule.head {
+                f(h.get() as usize, r as u32);
+            }
+        }
+    });
+    let mut st = Prop {
+        rules: &p.rules,
+        truth: vec![Truth::Open; n],
+        supports: (0..n).map(|a| heads.row(a).len() as u32).collect(),
+        open,
+        occurs,
+        heads,
+        alive: vec![true; p.rules.len()],
+        kept: vec![false; p.rules.len()],
+        derived: vec![false; p.rules.len()],
+        open_lits: vec![0; p.rules.len()],
+        queue: Vec::new(),
+    };
+    for (r, rule) in p.rules.iter().enumerate() {
+        st.kept[r] = rule.is_fact() || rule.head.iter().any(|h| st.open[h.get() as usize]);
+        if let Body::Normal(ls) = &rule.body {
+            st.open_lits[r] = ls.len() as u32;
+        }
+        if rule.is_fact() {
+            st.set(rule.head[0], Truth::True);
+        }
+    }
+    for i in 1..n {
+        if st.supports[i] == 0 && !st.open[i] {
+            st.set(Atom::new(i as u32), Truth::False);
+        }
+    }
+    st.run();
+    if !st.changed() {
+        return Cow::Borrowed(p);
+    }
+
+    let mut out = GroundProgram {
+        atom_count: p.atom_count,
+        minimizes: p.minimizes.clone(),
+        externals: p.externals.clone(),
+        projections: p.projections.clone(),
+        assumptions: p.assumptions.clone(),
+        heuristics: p.heuristics.clone(),
+        edges: p.edges.clone(),
+        cr_minimizes: p.cr_minimizes.clone(),
+        ..GroundProgram::default()
+    };
+    let truth = |l: AtomLit| match st.truth[l.atom().get() as usize] {
+        Truth::Open => None,
+        Truth::True => Some(l.is_positive()),
+        Truth::False => Some(!l.is_positive()),
+    };
+    for (r, rule) in p.rules.iter().enumerate() {
+        if st.kept[r] {
+            out.rules.push(rule.clone());
+            continue;
+        }
+        if st.derived[r] {
+            // Its head became true through it: a fact in its place.
+            out.rules.push(Rule::fact(rule.head[0]));
+            continue;
+        }
+        if !st.alive[r] {
+            continue;
+        }
+        let head: Vec<Atom> = match rule.kind {
+            // A live disjunctive rule has no true head atom.
+            HeadKind::Disjunctive => rule.head.clone(),
+            HeadKind::Choice => rule
+                .head
+                .iter()
+                .copied()
+                .filter(|&h| st.truth[h.get() as usize] != Truth::True)
+                .collect(),
+        };
+        if rule.kind == HeadKind::Choice && head.is_empty() {
+            continue;
+        }
+        let body = match &rule.body {
+            Body::Normal(ls) => {
+                Body::Normal(ls.iter().copied().filter(|&l| truth(l).is_none()).collect())
+            }
+            b => b.clone(),
+        };
+        out.rules.push(Rule {
+            kind: rule.kind,
+            head,
+            body,
+        });
+    }
+    Cow::Owned(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use aspire_program::{ExternalValue, WeightedLit};
+    use aspire_solve::{SolveConfig, Solver};
+
+    /// All answer sets (true atoms), sorted.
+    fn answer_sets(p: &GroundProgram) -> Vec<Vec<Atom>> {
+        let config = SolveConfig {
+            models: 0,
+            ..SolveConfig::default()
+        };
+        let mut s = Solver::new(p, &config).expect("a valid program");
+        let mut out = Vec::new();
+        s.solve(&[], &mut |m| {
+            out.push(m.atoms.clone());
+            true
+        });
+        out.sort();
+        out
+    }
+
+    /// A small deterministic generator (SplitMix64).
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> u64 {
+            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = self.0;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            z ^ (z >> 31)
+        }
+        fn below(&mut self, n: u64) -> u64 {
+            self.next() % n
+        }
+    }
+
+    /// A random program over `n` atoms: facts, normal, choice, disjunctive and weight
+    /// rules, constraints, and externals of every value.
+    fn random_program(rng: &mut Rng, n: u32) -> GroundProgram {
+        let mut p = GroundProgram::new();
+        let atoms: Vec<Atom> = (0..n).map(|_| p.new_atom()).collect();
+        let pick = |rng: &mut Rng| atoms[rng.below(n as u64) as usize];
+        let body = |rng: &mut Rng| -> Vec<AtomLit> {
+            (0..rng.below(3))
+                .map(|_| {
+                    let a = pick(rng);
+                    if rng.below(3) == 0 { a.neg() } else { a.pos() }
+                })
+                .collect()
+        };
+        for _ in 0..rng.below(3 * n as u64) + 1 {
+            match rng.below(12) {
+                0..=1 => p.add_fact(pick(rng)),
+                2..=5 => {
+                    let (h, b) = (pick(rng), body(rng));
+                    p.add_normal(h, b);
+                }
+                6 => {
+                    let (h, b) = (vec![pick(rng), pick(rng)], body(rng));
+                    p.add_choice(h, b);
+                }
+                7 => {
+                    let (h, b) = (vec![pick(rng), pick(rng)], body(rng));
+                    p.add_rule(Rule::disjunctive(h, b));
+                }
+                8 => {
+                    let b = body(rng);
+                    if !b.is_empty() {
+                        p.add_constraint(b);
+                    }
+                }
+                9 => {
+                    let h = pick(rng);
+                    let lits: Vec<WeightedLit> = body(rng)
+                        .into_iter()
+                        .map(|lit| WeightedLit {
+                            lit,
+                            weight: rng.below(3) as i64 + 1,
+                        })
+                        .collect();
+                    let bound = rng.below(4) as i64;
+                    p.add_rule(Rule {
+                        kind: HeadKind::Disjunctive,
+                        head: vec![h],
+                        body: Body::Weight { bound, lits },
+                    });
+                }
+                _ => {
+                    let value = [
+                        ExternalValue::True,
+                        ExternalValue::False,
+                        ExternalValue::Free,
+                    ][rng.below(3) as usize];
+                    p.add_external(pick(rng), value);
+                }
+            }
+        }
+        p
+    }
+
+    #[test]
+    fn propagation_keeps_the_answer_sets() {
+        let mut rng = Rng(7);
+        for round in 0..5000 {
+            let n = 2 + (round % 9) as u32;
+            let p = random_program(&mut rng, n);
+            let q = propagate(&p);
+            assert_eq!(
+                answer_sets(&p),
+                answer_sets(&q),
+                "round {round}: {p:?}\nsimplified: {q:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn chains_of_facts_and_atoms_without_rules() {
+        // a.  b :- a.  c :- b, not d.  e :- f.  g :- not e.  {h} :- e.
+        let mut p = GroundProgram::new();
+        let [a, b, c, d, e, f, g, h] = [(); 8].map(|_| p.new_atom());
+        p.add_fact(a);
+        p.add_normal(b, vec![a.pos()]);
+        p.add_normal(c, vec![b.pos(), d.neg()]);
+        p.add_normal(e, vec![f.pos()]);
+        p.add_normal(g, vec![e.neg()]);
+        p.add_choice(vec![h], vec![e.pos()]);
+        let q = propagate(&p);
+        // Everything is decided: a, b, c and g are facts, the rest has no rules.
+        let facts: Vec<Atom> = q
+            .rules
+            .iter()
+            .filter(|r| r.is_fact())
+            .map(|r| r.head[0])
+            .collect();
+        assert_eq!(facts, vec![a, b, c, g]);
+        assert_eq!(q.rules.len(), 4);
+    }
+
+    #[test]
+    fn externals_stay_open() {
+        // #external x. [false]  y :- x.  z :- not x.
+        let mut p = GroundProgram::new();
+        let [x, y, z] = [(); 3].map(|_| p.new_atom());
+        p.add_external(x, ExternalValue::False);
+        p.add_normal(y, vec![x.pos()]);
+        p.add_normal(z, vec![x.neg()]);
+        let q = propagate(&p);
+        assert_eq!(q.rules, p.rules);
+        assert_eq!(q.externals, p.externals);
+    }
+}
