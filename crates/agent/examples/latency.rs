@@ -1,9 +1,12 @@
 //! Per-step reasoning latency of the agent: the six scenarios, and corridor worlds.
 //!
-//! `cargo run --release -p aspire-agent --example latency [--incremental|--growing] [R B max_len]...`
-//! prints, per run, the number of reasoning steps and the median / slowest step
-//! (grounding + solving of the step's reasoning call), and whether the goal was
-//! reached. `--growing` is `--incremental` with one growing solver per session.
+//! `cargo run --release -p aspire-agent --example latency [--incremental|--growing]
+//! [--spare=N] [--steps] [R B max_len]...` prints, per run, the number of reasoning
+//! steps and the median / slowest step (grounding + solving of the step's reasoning
+//! call), and whether the goal was reached. `--growing` is `--incremental` with one
+//! growing solver per session; `--spare=N` gives an incremental session N activity
+//! names beyond those it needs (`session::Config::spare_names`); `--steps` prints
+//! every step's times and program size.
 //! `--incremental` reasons with one incremental session per run (each step
 //! grounds only its new parts) instead of grounding the whole program at every step.
 use aspire_agent::corridor::Corridor;
@@ -26,6 +29,17 @@ fn report(name: &str, t: &aspire_agent::Trace) {
         .filter_map(|s| s.stats.as_ref())
         .map(|s| s.ground)
         .collect();
+    if std::env::args().any(|a| a == "--steps") {
+        for s in t.steps.iter().filter_map(|s| s.stats.as_ref()) {
+            println!(
+                "  ground {:7.2} ms  solve {:7.2} ms  atoms {:6}  rules {:7}",
+                s.ground.as_secs_f64() * 1e3,
+                s.solve.as_secs_f64() * 1e3,
+                s.atoms,
+                s.rules
+            );
+        }
+    }
     steps.sort();
     let ms = |d: Duration| d.as_secs_f64() * 1e3;
     let median = steps.get(steps.len() / 2).copied().unwrap_or_default();
@@ -51,7 +65,9 @@ fn main() {
     let config = aspire_agent::session::Config {
         incremental: std::env::args().any(|a| a == "--incremental" || a == "--growing"),
         growing_solver: std::env::args().any(|a| a == "--growing"),
-        ..Default::default()
+        spare_names: std::env::args()
+            .find_map(|a| a.strip_prefix("--spare=").and_then(|n| n.parse().ok()))
+            .unwrap_or(0),
     };
     let args: Vec<u32> = std::env::args()
         .skip(1)
