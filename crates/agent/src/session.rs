@@ -34,9 +34,11 @@ use std::time::Instant;
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct Config {
     /// Reason incrementally (one session per run) instead of grounding the whole
-    /// program at every step. [default false: on this workload the incremental session
-    /// grounds ~10x less per step but its solver, rebuilt from the larger accumulated
-    /// program at every step, costs more than it saves; see docs/PERFORMANCE.md, "Agent"]
+    /// program at every step. [default false: the incremental session grounds ~10x less
+    /// per step, and on the six scenarios its median step is shorter, but its first step
+    /// of a session and its solver, rebuilt from the accumulated program at every step,
+    /// make its slowest steps longer, and on larger worlds its accumulated program makes
+    /// every step slower; see docs/PERFORMANCE.md, "Agent"]
     pub incremental: bool,
     /// Activity names a session has beyond the ones needed when it is made (each one
     /// makes every step's program bigger; a session without spare names is made anew
