@@ -1,20 +1,23 @@
-//! Fact propagation on a ground program: the copy a plain cumulative solver is built
-//! from.
+//! Fact propagation on a ground program, before a solver is built from it.
 //!
 //! # The idea
-//! A one-shot grounding only instantiates rules whose positive bodies can be true, and
-//! drops body literals that are facts. A cumulative session cannot: a step is grounded
-//! while later steps may still add rules for its atoms (the externals), so it keeps
-//! rules over atoms that turn out to have no rules at all, and literals over atoms
-//! that later become facts. Before a plain solver is built from the live program,
-//! [`propagate`] does what the one-shot grounder would have done, to a fixpoint:
+//! A grounder instantiates a rule as soon as its positive body may be true, and drops
+//! the body literals that are facts *when it emits the rule*. Facts found later (in a
+//! later round of a recursive component, such as the time steps of a planning
+//! encoding) and atoms that end up with no rule at all leave rules behind that cannot
+//! fire, and literals that are true. A cumulative session has more of them: a step is
+//! grounded while later steps may still add rules for its atoms (the externals), and
+//! every past step's rules stay. clasp's preprocessing removes such rules; here
+//! [`propagate`] does it once, to a fixpoint, on the program every solver is built
+//! from (one-shot, the first step of a multi-shot session, each plain cumulative
+//! rebuild):
 //!
-//! - an atom with no rules (and no `Free` external value) is false;
+//! - an atom with no rules (and not external) is false;
 //! - a rule with a false positive body literal, or a negative literal of a true atom,
 //!   is dropped; so is a disjunctive rule with a true head atom (it is satisfied);
 //! - true literals leave bodies; a normal rule with one head atom and a body left empty
-//!   makes its head true;
-//! - true atoms are stated as facts, and leave choice heads.
+//!   makes its head true, and becomes a fact;
+//! - true atoms leave choice heads.
 //!
 //! External atoms are open: never false for want of rules (a later step may define
 //! them, or give them a value), and the rules with one in the head stay as they are,
@@ -27,7 +30,9 @@
 //! heuristics and edges name atoms, which all keep their numbers.
 //!
 //! The cost is linear in the size of the program, and much less than the solver's
-//! translation of the rules it removes.
+//! translation of the rules it removes; a program where nothing would change (no body
+//! literal over a fact or over an atom without rules) is recognised by two plain
+//! passes and used as it is.
 
 use aspire_program::{Atom, AtomLit, Body, GroundProgram, HeadKind, Rule};
 use std::borrow::Cow;
