@@ -42,12 +42,17 @@ impl<I: Idx, T: Hash + Eq> Interner<I, T> {
         if let Some(&id) = self.table.find(hash, |&id| values[id] == value) {
             return (id, false);
         }
+        (self.insert(hash, value), true)
+    }
+
+    /// Adds `value`, which is not interned yet and hashes to `hash`.
+    fn insert(&mut self, hash: u64, value: T) -> I {
         let id = self.values.push(value);
         let values = &self.values;
         let hasher = &self.hasher;
         self.table
             .insert_unique(hash, id, |&id| hasher.hash_one(&values[id]));
-        (id, true)
+        id
     }
 
     /// The id of a value given by reference, inserting a clone if it is new.
@@ -84,12 +89,7 @@ impl<I: Idx, T: Hash + Eq> Interner<I, T> {
             hash,
             "key hashes as the value"
         );
-        let id = self.values.push(value);
-        let values = &self.values;
-        let hasher = &self.hasher;
-        self.table
-            .insert_unique(hash, id, |&id| hasher.hash_one(&values[id]));
-        id
+        self.insert(hash, value)
     }
 
     /// The id of `value`, if it was interned.
