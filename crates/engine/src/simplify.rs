@@ -166,34 +166,14 @@ impl Prop<'_> {
             }
         }
     }
-
-    /// Whether the output differs from the input.
-    fn changed(&self) -> bool {
-        self.rules.iter().enumerate().any(|(r, rule)| {
-            if !self.alive[r] {
-                return true;
-            }
-            if self.kept[r] {
-                return false;
-            }
-            let body_len = match &rule.body {
-                Body::Normal(ls) => ls.len() as u32,
-                Body::Weight { .. } => 0,
-            };
-            self.open_lits[r] < body_len
-                || (rule.kind == HeadKind::Choice
-                    && rule
-                        .head
-                        .iter()
-                        .any(|h| self.truth[h.get() as usize] == Truth::True))
-        })
-    }
 }
 
-/// Whether propagation would find nothing: no body literal and no choice head atom
-/// is over a fact, and no body literal over an atom without rules (that is not
-/// external). A grounder's one-shot output is often like this; the check is two plain
-/// passes over the rules, cheaper than building the occurrence lists.
+/// Whether propagation would find nothing: no head atom of a rule other than a fact
+/// and no body literal is over a fact, and no body literal over an atom without rules
+/// (that is not external). A grounder's one-shot output is often like this; the check
+/// is two plain passes over the rules, cheaper than building the occurrence lists.
+/// (Otherwise propagation changes something, unless all it finds is in the rules it
+/// keeps as they are; then the copy equals the input.)
 fn nothing_to_do(p: &GroundProgram, open: &[bool]) -> bool {
     // 0: no rules, 1: rules, 2: a fact.
     let mut status = vec![0u8; open.len()];
@@ -215,8 +195,8 @@ fn nothing_to_do(p: &GroundProgram, open: &[bool]) -> bool {
         if rule.is_fact() {
             return true;
         }
-        if rule.kind == HeadKind::Choice && rule.head.iter().any(|&h| status[h.get() as usize] == 2)
-        {
+        // A choice loses a true head atom; a disjunctive rule with one is satisfied.
+        if rule.head.iter().any(|&h| status[h.get() as usize] == 2) {
             return false;
         }
         match &rule.body {
@@ -284,9 +264,6 @@ pub(crate) fn propagate(p: &GroundProgram) -> Cow<'_, GroundProgram> {
         }
     }
     st.run();
-    if !st.changed() {
-        return Cow::Borrowed(p);
-    }
 
     let mut out = GroundProgram {
         atom_count: p.atom_count,
