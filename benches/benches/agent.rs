@@ -4,8 +4,9 @@
 //! Run: `cargo bench -p aspire-benches --bench agent`. A run's time divided by its number
 //! of reasoning steps is the mean step; the median and slowest step of each run are
 //! printed by `cargo run --release -p aspire-agent --example latency` (docs/PERFORMANCE.md).
-//! Group `agent_run` reasons one-shot (the default), `agent_run_incremental` with one
-//! incremental session per run (`aspire_agent::session`).
+//! Group `agent_run` reasons with the default reasoner (one incremental session per
+//! run, `aspire_agent::session`), `agent_run_one_shot` grounds the whole program at
+//! every step.
 
 use aspire_agent::corridor::Corridor;
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -43,12 +44,9 @@ fn scenarios(c: &mut Criterion) {
     g.finish();
 }
 
-fn incremental(c: &mut Criterion) {
-    let config = aspire_agent::session::Config {
-        incremental: true,
-        ..Default::default()
-    };
-    let mut g = c.benchmark_group("agent_run_incremental");
+fn one_shot(c: &mut Criterion) {
+    let config = aspire_agent::session::Config::one_shot();
+    let mut g = c.benchmark_group("agent_run_one_shot");
     g.sample_size(10);
     for i in 0..aspire_agent::BUILTIN_SCENARIOS.len() {
         g.bench_function(format!("scenario{}", i + 1), |b| {
@@ -60,5 +58,5 @@ fn incremental(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, scenarios, incremental);
+criterion_group!(benches, scenarios, one_shot);
 criterion_main!(benches);

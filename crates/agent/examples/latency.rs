@@ -1,14 +1,14 @@
 //! Per-step reasoning latency of the agent: the six scenarios, and corridor worlds.
 //!
-//! `cargo run --release -p aspire-agent --example latency [--incremental|--growing]
+//! `cargo run --release -p aspire-agent --example latency [--one-shot|--growing]
 //! [--spare=N] [--steps] [R B max_len]...` prints, per run, the number of reasoning
 //! steps and the median / slowest step (grounding + solving of the step's reasoning
-//! call), and whether the goal was reached. `--growing` is `--incremental` with one
-//! growing solver per session; `--spare=N` gives an incremental session N activity
-//! names beyond those it needs (`session::Config::spare_names`); `--steps` prints
-//! every step's times and program size.
-//! `--incremental` reasons with one incremental session per run (each step
-//! grounds only its new parts) instead of grounding the whole program at every step.
+//! call), and whether the goal was reached. The reasoner is the default one
+//! (`session::Config::default()`: incremental, two spare activity names);
+//! `--one-shot` grounds the whole program at every step instead; `--growing` keeps
+//! one growing solver per incremental session; `--spare=N` gives an incremental
+//! session N activity names beyond those it needs (`session::Config::spare_names`);
+//! `--steps` prints every step's times and program size.
 use aspire_agent::corridor::Corridor;
 
 // The same allocator as the `aspire` binary.
@@ -62,13 +62,20 @@ fn report(name: &str, t: &aspire_agent::Trace) {
 }
 
 fn main() {
-    let config = aspire_agent::session::Config {
-        incremental: std::env::args().any(|a| a == "--incremental" || a == "--growing"),
-        growing_solver: std::env::args().any(|a| a == "--growing"),
-        spare_names: std::env::args()
-            .find_map(|a| a.strip_prefix("--spare=").and_then(|n| n.parse().ok()))
-            .unwrap_or(0),
-    };
+    let mut config = aspire_agent::session::Config::default();
+    let flag = |f: &str| std::env::args().any(|a| a == f);
+    if flag("--one-shot") {
+        config.incremental = false;
+    }
+    if flag("--incremental") || flag("--growing") {
+        config.incremental = true;
+    }
+    config.growing_solver = flag("--growing");
+    if let Some(n) =
+        std::env::args().find_map(|a| a.strip_prefix("--spare=").and_then(|n| n.parse().ok()))
+    {
+        config.spare_names = n;
+    }
     let args: Vec<u32> = std::env::args()
         .skip(1)
         .filter_map(|a| a.parse().ok())

@@ -31,24 +31,44 @@ use std::fmt::Write as _;
 use std::time::Instant;
 
 /// Options of the reasoner.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Config {
     /// Reason incrementally (one session per run) instead of grounding the whole
-    /// program at every step. [default false: the incremental session grounds ~10x less
-    /// per step, and on the six scenarios its median step is shorter, but its first step
-    /// of a session and its solver, rebuilt from the accumulated program at every step,
-    /// make its slowest steps longer, and on larger worlds its accumulated program makes
-    /// every step slower; see docs/PERFORMANCE.md, "Agent"]
+    /// program at every step. [default true: on the six scenarios, two spare names,
+    /// median step 5-7 ms against 7-13 ms one-shot and slowest steps of 14-18 ms
+    /// against 8-14 ms; on the corridors R=10 and R=16 every step is faster; see
+    /// docs/PERFORMANCE.md, "Agent"]
     pub incremental: bool,
     /// Activity names a session has beyond the ones needed when it is made (each one
     /// makes every step's program bigger; a session without spare names is made anew
-    /// when an activity starts). [default 0] [range 0..]
+    /// when an activity starts, and its first step grounds everything). [default 2:
+    /// the six scenarios start at most two activities] [range 0..]
     pub spare_names: u32,
     /// In incremental mode, keep one growing solver per session (learnt clauses kept,
     /// see `aspire_engine`'s `cumulative` module) instead of building the solver from
     /// the live program at every step. [default false: slower on the robot's scenarios,
     /// see docs/PERFORMANCE.md, "Agent"]
     pub growing_solver: bool,
+}
+
+impl Default for Config {
+    fn default() -> Config {
+        Config {
+            incremental: true,
+            spare_names: 2,
+            growing_solver: false,
+        }
+    }
+}
+
+impl Config {
+    /// The one-shot reasoner: the whole program grounded and solved at every step.
+    pub fn one_shot() -> Config {
+        Config {
+            incremental: false,
+            ..Config::default()
+        }
+    }
 }
 
 /// The reasoner of one run: incremental when the mind splits, one-shot otherwise.
