@@ -389,10 +389,12 @@ impl Control {
             append_owned(&mut self.program, delta);
             return Ok(&self.program);
         }
-        append(&mut self.program, &delta);
         if let Some(c) = &mut self.cumulative {
+            // The session copies what it keeps live; the program takes the delta.
             c.append(&delta);
+            append_owned(&mut self.program, delta);
         } else {
+            append(&mut self.program, &delta);
             append_owned(&mut self.pending, delta);
         }
         Ok(self.pending_ref())

@@ -139,6 +139,11 @@ pub fn components(rules: &[ir::Rule], symbols: &SymbolTable) -> (Vec<Component>,
         }
     }
     let mut out = Vec::new();
+    // The unit of each node of the negative component being ordered (`u32::MAX`
+    // elsewhere).
+    let mut unit_of: Vec<u32> = vec![u32::MAX; nodes.len()];
+    // The position of each node in the negative component being ordered.
+    let mut local: Vec<u32> = vec![u32::MAX; nodes.len()];
     for scc in g.sccs() {
         if let [n] = scc[..]
             && !rules[nodes[n as usize][0]].head.defines()
@@ -147,29 +152,34 @@ pub fn components(rules: &[ir::Rule], symbols: &SymbolTable) -> (Vec<Component>,
         }
         // The units: components of the positive edges inside this negative component,
         // over its nodes numbered in component order (as gringo inserts them).
-        let mut local: HashMap<u32, u32> = HashMap::default();
         for (k, &v) in scc.iter().enumerate() {
-            local.insert(v, k as u32);
+            local[v as usize] = k as u32;
         }
         let mut pg = Graph::new(scc.len());
         for (k, &v) in scc.iter().enumerate() {
             for &(d, negative) in &deps[v as usize] {
-                if let (false, Some(&l)) = (negative, local.get(&d)) {
+                let l = local[d as usize];
+                if !negative && l != u32::MAX {
                     pg.add_edge(k as u32, l);
                 }
             }
+        }
+        for &v in &scc {
+            local[v as usize] = u32::MAX;
         }
         let units: Vec<Vec<u32>> = pg
             .sccs()
             .into_iter()
             .map(|u| u.into_iter().map(|k| scc[k as usize]).collect())
             .collect();
-        let mut unit_of: HashMap<u32, usize> = HashMap::default();
         for (k, u) in units.iter().enumerate() {
             for &n in u {
-                unit_of.insert(n, k);
+                unit_of[n as usize] = k as u32;
             }
         }
+        // The last unit of this component that defines something an occurrence with
+        // definers `d` may read (computed once per definer list).
+        let mut last_definer: HashMap<usize, Option<u32>> = HashMap::default();
         let unit_preds: Vec<Vec<PredId>> = units
             .iter()
             .map(|u| {
@@ -186,14 +196,19 @@ pub fn components(rules: &[ir::Rule], symbols: &SymbolTable) -> (Vec<Component>,
                 ps
             })
             .collect();
-        for (k, u) in units.iter().enumerate() {
-            // A unit opens its own predicates and those of the later units.
-            let mut preds: Vec<PredId> = Vec::new();
-            for &p in unit_preds[k..].iter().flatten() {
-                if !preds.contains(&p) {
-                    preds.push(p);
-                }
-            }
+        // A unit opens its own predicates and those of the later units, in the order
+        // of their first occurrence over `unit_preds[k..]`; built from the last unit
+        // backwards (a negative component can have hundreds of units).
+        let mut opened: Vec<Vec<PredId>> = vec![Vec::new(); units.len()];
+        let mut later: Vec<PredId> = Vec::new();
+        for k in (0..units.len()).rev() {
+            let own = &unit_preds[k];
+            let mut preds = own.clone();
+            preds.extend(later.iter().copied().filter(|p| !own.contains(p)));
+            later.clone_from(&preds);
+            opened[k] = preds;
+        }
+        for ((k, u), preds) in units.iter().enumerate().zip(opened) {
             // A node reads an open predicate as complete when none of its occurrences
             // over it is recursive (defined in this unit or a later one).
             let mut unit_rules: Vec<(usize, Vec<PredId>)> = Vec::new();
@@ -201,9 +216,14 @@ pub fn components(rules: &[ir::Rule], symbols: &SymbolTable) -> (Vec<Component>,
                 let recursive: Vec<PredId> = occ_of[n as usize]
                     .iter()
                     .filter(|&&(_, d)| {
-                        def_lists[d]
-                            .iter()
-                            .any(|e| unit_of.get(e).is_some_and(|&ke| ke >= k))
+                        let last = *last_definer.entry(d).or_insert_with(|| {
+                            def_lists[d]
+                                .iter()
+                                .map(|&e| unit_of[e as usize])
+                                .filter(|&ke| ke != u32::MAX)
+                                .max()
+                        });
+                        last.is_some_and(|ke| ke as usize >= k)
                     })
                     .map(|&(p, _)| p)
                     .collect();
@@ -223,6 +243,9 @@ pub fn components(rules: &[ir::Rule], symbols: &SymbolTable) -> (Vec<Component>,
                 rules,
                 closed,
             });
+        }
+        for &n in &scc {
+            unit_of[n as usize] = u32::MAX;
         }
     }
     (out, headless)
