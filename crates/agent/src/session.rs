@@ -27,7 +27,10 @@ use crate::history::History;
 use crate::parts::{self, Split};
 use crate::reason::{self, Decision, StepStats};
 use aspire_engine::{Control, ExternalValue, Options, Part, Symbol, SymbolRef};
+use std::collections::BTreeSet;
 use std::fmt::Write as _;
+use std::sync::Arc;
+use std::thread::JoinHandle;
 use std::time::Instant;
 
 /// Options of the reasoner.
@@ -49,6 +52,12 @@ pub struct Config {
     /// the live program at every step. [default false: slower on the robot's scenarios,
     /// see docs/PERFORMANCE.md, "Agent"]
     pub growing_solver: bool,
+    /// In incremental mode, decide the first step of a session one-shot while a second
+    /// thread grounds that step in the new session, which takes over at the next step.
+    /// [default true: a session's first step grounds everything it will extend
+    /// (the externals make it about three times the one-shot program), so it was the
+    /// slowest step of every scenario; see docs/PERFORMANCE.md, "Agent"]
+    pub background_start: bool,
 }
 
 impl Default for Config {
@@ -57,6 +66,7 @@ impl Default for Config {
             incremental: true,
             spare_names: 2,
             growing_solver: false,
+            background_start: true,
         }
     }
 }
@@ -75,8 +85,11 @@ impl Config {
 #[derive(Debug)]
 pub struct Reasoner {
     config: Config,
-    split: Option<Split>,
+    split: Option<Arc<Split>>,
     session: Option<Session>,
+    /// A session grounding its first step in a second thread (see
+    /// [`Config::background_start`]).
+    starting: Option<JoinHandle<Result<Session, String>>>,
 }
 
 impl Reasoner {
@@ -89,6 +102,7 @@ impl Reasoner {
                 &knowledge.mind_symbols,
             )
             .ok()
+            .map(Arc::new)
         } else {
             None
         };
@@ -96,6 +110,7 @@ impl Reasoner {
             config,
             split,
             session: None,
+            starting: None,
         }
     }
 
@@ -115,18 +130,42 @@ impl Reasoner {
         let Some(split) = &self.split else {
             return reason::decide(knowledge, history, k, max_len);
         };
+        if let Some(started) = self.starting.take() {
+            let session = started
+                .join()
+                .map_err(|_| format!("reasoning at step {k}: the session's thread failed"))??;
+            self.session = Some(session);
+        }
         let needed = history.activities.len() as u32 + 1;
         if self.session.as_ref().is_none_or(|s| s.max_name < needed) {
             self.session = None;
-            self.session = Some(Session::new(
-                split,
-                max_len,
-                needed + self.config.spare_names,
-                self.config.growing_solver,
-            ));
+            let (max_name, growing) =
+                (needed + self.config.spare_names, self.config.growing_solver);
+            if self.config.background_start {
+                let split = Arc::clone(split);
+                let past = history.clone();
+                let exogenous = knowledge.exogenous_actions.clone();
+                self.starting = Some(std::thread::spawn(move || {
+                    let mut session = Session::new(&split, max_len, max_name, growing);
+                    session.ground(&exogenous, &past, k)?;
+                    Ok(session)
+                }));
+                return reason::decide(knowledge, history, k, max_len);
+            }
+            self.session = Some(Session::new(split, max_len, max_name, growing));
         }
         let session = self.session.as_mut().expect("the session was just made");
         session.decide(knowledge, history, k)
+    }
+}
+
+impl Drop for Reasoner {
+    /// Waits for a session still grounding in the background (its work is not left
+    /// running into whatever the caller does next).
+    fn drop(&mut self) {
+        if let Some(started) = self.starting.take() {
+            let _ = started.join();
+        }
     }
 }
 
@@ -195,7 +234,7 @@ impl Session {
     /// grounded once), so the engine's solver can fix their consequences for good
     /// (`Control::close_external`). Occurrences of exogenous actions stay open: each
     /// step's diagnosis (rule 39) may assume them at any past step.
-    fn close_past(&mut self, knowledge: &Knowledge, k: u32) {
+    fn close_past(&mut self, exogenous_actions: &BTreeSet<String>, k: u32) {
         let names = &self.ctl.program().atom_names;
         let t = self.ctl.symbols();
         for &(_, s) in &names[self.scanned..] {
@@ -207,7 +246,7 @@ impl Session {
                 && match (t.str(name), args.len()) {
                     // Rule 39 may explain any past step by an exogenous action, anew at
                     // every step: those occurrences stay open.
-                    ("occurs", 2) => !knowledge.exogenous_actions.contains(&t.to_string(args[0])),
+                    ("occurs", 2) => !exogenous_actions.contains(&t.to_string(args[0])),
                     ("impossible", 2) => true,
                     _ => false,
                 }
@@ -250,14 +289,16 @@ impl Session {
         t
     }
 
-    /// Reasons at step `k` over `history` (which extends the history of earlier calls).
-    pub fn decide(
+    /// The grounding half of [`Session::decide`]: grounds step `k` (the new history,
+    /// time steps and past steps, the now part) and switches the guards, so that the
+    /// next solve call reasons at step `k`. `exogenous_actions` are the domain's
+    /// (their occurrences stay open, see `close_past`).
+    pub fn ground(
         &mut self,
-        knowledge: &Knowledge,
+        exogenous_actions: &BTreeSet<String>,
         history: &History,
         k: u32,
-    ) -> Result<Decision, String> {
-        let t0 = Instant::now();
+    ) -> Result<(), String> {
         self.calls += 1;
         let facts = self.history_delta(history);
         let part_name = format!("aspire_history_{}", self.calls);
@@ -302,7 +343,7 @@ impl Session {
             ));
         }
         if self.growing {
-            self.close_past(knowledge, k);
+            self.close_past(exogenous_actions, k);
         }
         let err = |e: aspire_engine::Error| format!("reasoning at step {k}: {e}");
         if let Some(old) = self.guard.take()
@@ -320,7 +361,20 @@ impl Session {
             ));
         }
         self.guard = Some(guard);
+        Ok(())
+    }
+
+    /// Reasons at step `k` over `history` (which extends the history of earlier calls).
+    pub fn decide(
+        &mut self,
+        knowledge: &Knowledge,
+        history: &History,
+        k: u32,
+    ) -> Result<Decision, String> {
+        let t0 = Instant::now();
+        self.ground(&knowledge.exogenous_actions, history, k)?;
         let ground = t0.elapsed();
+        let err = |e: aspire_engine::Error| format!("reasoning at step {k}: {e}");
         let t1 = Instant::now();
         let mut best: Option<(Vec<Symbol>, Vec<i64>)> = None;
         self.ctl

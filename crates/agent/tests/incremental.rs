@@ -2,7 +2,9 @@
 //! behave like one-shot reasoning (the whole program grounded at every step): the same
 //! actions, results, plans, outcome and final state at every step of the six scenarios,
 //! and an equally good run in a small corridor world; with a solver built at every
-//! step and with one growing solver per session.
+//! step, with one growing solver per session, and with the default reasoner (whose
+//! sessions' first steps are reasoned one-shot while the session grounds them in a
+//! second thread).
 //!
 //! Ties: the two modes ground different (equivalent) programs, so where several answer
 //! sets are optimal they may pick different ones. Diagnoses differ so at a few steps
@@ -17,11 +19,13 @@ use aspire_agent::corridor::Corridor;
 use aspire_agent::session::Config;
 use aspire_agent::{Trace, run_builtin_with, run_text_with_domain_and};
 
+/// Every step of a session reasoned by the session (no background start).
 fn config(incremental: bool, spare_names: u32) -> Config {
     Config {
         incremental,
         spare_names,
         growing_solver: false,
+        background_start: false,
     }
 }
 
@@ -64,6 +68,14 @@ fn same(a: &Trace, b: &Trace, what: &str) {
 fn the_six_scenarios_incrementally() {
     for i in 0..aspire_agent::BUILTIN_SCENARIOS.len() {
         let one_shot = run_builtin_with(i, &config(false, 0)).expect("one-shot run");
+        // The default: the first step of each session is reasoned one-shot while the
+        // session grounds it in the background.
+        let default = run_builtin_with(i, &Config::default()).expect("default run");
+        same(
+            &one_shot,
+            &default,
+            &format!("scenario {} (default)", i + 1),
+        );
         for spare in [0, 2] {
             let inc = run_builtin_with(i, &config(true, spare)).expect("incremental run");
             same(
@@ -97,6 +109,9 @@ fn a_corridor_incrementally() {
     let b = run_text_with_domain_and("c.toml", &text, c.domain(), &growing(0))
         .expect("incremental run");
     equally_good(&a, &b, "corridor R=4 B=2 max_len=10, growing solver");
+    let b = run_text_with_domain_and("c.toml", &text, c.domain(), &Config::default())
+        .expect("default run");
+    equally_good(&a, &b, "corridor R=4 B=2 max_len=10, default reasoner");
 }
 
 /// Compares two runs that may break ties differently: the same outcome, number of

@@ -85,7 +85,7 @@ pub const PRIORITY_UNFOUNDED: u32 = 50;
 pub const PRIORITY_DEFAULT: u32 = 100;
 
 /// A non-clausal inference component; see the module documentation for the contract.
-pub trait Propagator: Any {
+pub trait Propagator: Any + Send {
     /// The order among propagators (lower first). [default: `PRIORITY_DEFAULT`]
     fn priority(&self) -> u32 {
         PRIORITY_DEFAULT

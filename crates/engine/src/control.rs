@@ -530,3 +530,12 @@ mod tests {
         assert_eq!(ctl.ground().err(), Some(Error::Parse));
     }
 }
+
+#[cfg(test)]
+mod send_check {
+    #[test]
+    fn a_control_can_move_to_another_thread() {
+        fn send<T: Send>() {}
+        send::<super::Control>();
+    }
+}
