@@ -28,6 +28,7 @@ pub mod reason;
 pub mod scenario;
 pub mod session;
 pub mod trace;
+pub mod unread;
 pub mod world;
 
 pub use control_loop::{Actor, Outcome, Trace, TraceStep};

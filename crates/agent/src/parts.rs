@@ -49,7 +49,7 @@
 //!
 //! # Rules nothing observes
 //! Before the split, the rules whose atoms no statement reads and `#show` does not show
-//! are dropped ([`unread_statements`]; in the mind, rule 41's `#count`, which the now
+//! are dropped ([`crate::unread`]; in the mind, rule 41's `#count`, which the now
 //! part would otherwise ground anew at every step over the whole history). One-shot
 //! grounding drops the same rules in the grounder (`GroundConfig::drop_unused`), which
 //! cannot do it across the parts of a session: a part grounded later may read them.
@@ -68,7 +68,7 @@ use aspire_base::{HashSet, Span, StrId};
 use aspire_program::SymbolTable;
 use aspire_syntax::ast::{
     Atom, BinOp, BodyLiteral, CmpOp, Comparison, External, Guard, Head, Ident, Literal,
-    LiteralKind, Program, ProgramDecl, Show, Sign, Statement, StatementKind, Term, TermKind,
+    LiteralKind, Program, ProgramDecl, Sign, Statement, StatementKind, Term, TermKind,
 };
 
 /// The parameter of the step part (a constant no domain uses).
@@ -137,7 +137,7 @@ struct PastRule {
 
 /// Splits `mind` (whose statements from `aia_start` on are the AIA rules) into parts.
 pub fn split(mind: &Program, aia_start: usize, symbols: &SymbolTable) -> Result<Split, String> {
-    let dropped = unread_statements(mind);
+    let dropped = crate::unread::unread_statements(mind);
     let aia_start = aia_start
         - dropped[..aia_start.min(dropped.len())]
             .iter()
@@ -588,7 +588,7 @@ fn heads(st: &Statement, f: &mut dyn FnMut(&Atom)) {
 
 /// Calls `f(atom, nested)` on each atom of the body of `st` (and of head conditions,
 /// nested).
-fn body_atoms(st: &Statement, f: &mut dyn FnMut(&Atom, bool)) {
+pub(crate) fn body_atoms(st: &Statement, f: &mut dyn FnMut(&Atom, bool)) {
     let lit = |l: &Literal, nested: bool, f: &mut dyn FnMut(&Atom, bool)| {
         if let LiteralKind::Atom(a) = &l.kind {
             f(a, nested);
@@ -621,7 +621,7 @@ fn body_atoms(st: &Statement, f: &mut dyn FnMut(&Atom, bool)) {
 }
 
 /// Calls `f(atom, nested)` on each atom of the body literal `b`.
-fn body_literal_atoms(b: &BodyLiteral, f: &mut dyn FnMut(&Atom, bool)) {
+pub(crate) fn body_literal_atoms(b: &BodyLiteral, f: &mut dyn FnMut(&Atom, bool)) {
     let lit = |l: &Literal, nested: bool, f: &mut dyn FnMut(&Atom, bool)| {
         if let LiteralKind::Atom(a) = &l.kind {
             f(a, nested);
@@ -643,88 +643,6 @@ fn body_literal_atoms(b: &BodyLiteral, f: &mut dyn FnMut(&Atom, bool)) {
                 lit(&c.literal, true, f);
                 c.condition.iter().for_each(|l| lit(l, true, f));
             }
-        }
-    }
-}
-
-/// The statements of `mind` that only derive atoms nothing observes: rules whose head
-/// atoms are all positive, of predicates that no statement reads (in a body, a
-/// condition, an `#external`'s body) and `#show` does not show, with a plain head or
-/// a choice without bounds. Dropping them keeps the answer sets of the rest (a rule
-/// whose head occurs nowhere else only adds its head; a predicate and its classical
-/// negation count as one, since together they are a constraint), and their shown
-/// part. In the mind that is rule 41's `number_unobserved/2`: in the now part its
-/// `#count` over every past step and exogenous action is re-grounded at each step
-/// (the one-shot reasoner drops it in the grounder, `GroundConfig::drop_unused`,
-/// which cannot see across the parts of a session). Nothing is dropped from a
-/// program without `#show` (everything is shown) or with a statement this analysis
-/// does not look into (`#minimize`, `#show t : b`, `#project`, `#heuristic`,
-/// `#edge`, `#program`, `#include`).
-pub(crate) fn unread_statements(mind: &Program) -> Vec<bool> {
-    let n = mind.statements.len();
-    let mut dropped = vec![false; n];
-    let key = |a: &Atom| (a.name, a.args.len());
-    let mut shown: HashSet<(StrId, usize)> = HashSet::default();
-    let mut shows = false;
-    for st in &mind.statements {
-        match &st.kind {
-            StatementKind::Show(Show::Nothing) => shows = true,
-            StatementKind::Show(Show::Signature(sg)) => {
-                shows = true;
-                shown.insert((sg.name, sg.arity as usize));
-            }
-            StatementKind::Rule(_)
-            | StatementKind::CrRule(_)
-            | StatementKind::Weak(_)
-            | StatementKind::Const(_)
-            | StatementKind::External(_)
-            | StatementKind::Defined(_) => {}
-            _ => return dropped,
-        }
-    }
-    if !shows {
-        return dropped;
-    }
-    loop {
-        let mut read = shown.clone();
-        for (st, _) in mind.statements.iter().zip(&dropped).filter(|(_, d)| !**d) {
-            body_atoms(st, &mut |a, _| {
-                read.insert(key(a));
-            });
-            if let StatementKind::External(e) = &st.kind {
-                for b in &e.body {
-                    body_literal_atoms(b, &mut |a, _| {
-                        read.insert(key(a));
-                    });
-                }
-            }
-        }
-        let unread = |l: &Literal| match &l.kind {
-            LiteralKind::Atom(a) => l.sign == Sign::Pos && !read.contains(&key(a)),
-            _ => false,
-        };
-        let mut grew = false;
-        for (st, d) in mind.statements.iter().zip(dropped.iter_mut()) {
-            let StatementKind::Rule(r) = &st.kind else {
-                continue;
-            };
-            let drop = match &r.head {
-                Head::Literal(l) => unread(l),
-                Head::Disjunction(cs) => cs.iter().all(|c| unread(&c.literal)),
-                Head::Choice(c) => {
-                    c.left.is_none()
-                        && c.right.is_none()
-                        && c.elements.iter().all(|e| unread(&e.literal))
-                }
-                Head::Empty | Head::Aggregate(_) => false,
-            };
-            if drop && !*d {
-                *d = true;
-                grew = true;
-            }
-        }
-        if !grew {
-            return dropped;
         }
     }
 }
@@ -977,46 +895,5 @@ fn rename_cr(st: &mut Statement, v: StrId) {
                 name.kind = TermKind::Tuple(vec![old, var]);
             }
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn dropped(text: &str) -> Vec<bool> {
-        let mut symbols = SymbolTable::new();
-        let (_, parse) = aspire_syntax::parse_str("t.lp", text, symbols.strings_mut());
-        unread_statements(&parse.program)
-    }
-
-    #[test]
-    fn rules_nothing_reads_are_dropped_to_a_fixpoint() {
-        // `c` is read by nothing and not shown; then `b` is read only by `c`'s rule.
-        let d =
-            dropped("a(1..3). b(X) :- a(X). c(N) :- N = #count{ X : b(X) }. d :- a(1). #show d/0.");
-        assert_eq!(d, [false, true, true, false, false]);
-    }
-
-    #[test]
-    fn what_is_read_shown_or_constrains_stays() {
-        // `-p` is unread, but with `p` it is a constraint; the bounded choice, the
-        // constraint and the CR-rule stay; `e` is read by an external's body.
-        let d = dropped(
-            "p :- not q. -p :- q. {q}. 1 {r ; s} 1. :- r, s. x :+ q. e. #external f : e. \
-             #show p/0.",
-        );
-        assert!(d.iter().all(|&x| !x), "{d:?}");
-    }
-
-    #[test]
-    fn without_show_everything_is_observed() {
-        assert!(dropped("a. b :- a.").iter().all(|&x| !x));
-        // A directive the analysis does not look into keeps everything.
-        assert!(
-            dropped("a. b :- a. #show a/0. #minimize{ 1 : b }.")
-                .iter()
-                .all(|&x| !x)
-        );
     }
 }
