@@ -19,6 +19,16 @@
 //! new session (grounded from scratch once). Unused names change no decision: no rule
 //! makes an activity of a name that is not the next available one.
 //!
+//! A session's first call grounds more than any later one: every time step up to the
+//! horizon with the externals of all its actions (about three times the one-shot
+//! program of that step). So by default ([`Config::background_start`]) the first step
+//! of a session is decided by the one-shot reasoner while a second thread makes the
+//! session and grounds that step in it ([`Session::ground`]: everything but the
+//! solve call, whose solver is built afresh at every call anyway); the next call
+//! joins the thread and goes on with the session. The decision of that step is the
+//! one-shot reasoner's (where several answer sets are optimal, the two reasoners may
+//! break the tie differently; each is deterministic).
+//!
 //! When the mind cannot be split (a domain whose laws the split does not handle), the
 //! agent reasons one-shot at every step ([`crate::reason::decide`]).
 
@@ -37,10 +47,10 @@ use std::time::Instant;
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Config {
     /// Reason incrementally (one session per run) instead of grounding the whole
-    /// program at every step. [default true: on the six scenarios, two spare names,
-    /// median step 5-7 ms against 7-13 ms one-shot and slowest steps of 14-18 ms
-    /// against 8-14 ms; on the corridors R=10 and R=16 every step is faster; see
-    /// docs/PERFORMANCE.md, "Agent"]
+    /// program at every step. [default true: with the other defaults, on the six
+    /// scenarios median steps of 5.4-7.2 ms against 7.1-13.0 ms one-shot and slowest
+    /// steps of 7.3-12.2 ms against 8.6-15.1 ms; corridor R=10 median 35-38 ms against
+    /// 70-73; see docs/PERFORMANCE.md, "Agent"]
     pub incremental: bool,
     /// Activity names a session has beyond the ones needed when it is made (each one
     /// makes every step's program bigger; a session without spare names is made anew

@@ -23,19 +23,12 @@ use crate::parts::{body_atoms, body_literal_atoms};
 use aspire_base::{HashSet, StrId};
 use aspire_syntax::ast::{Atom, Head, Literal, LiteralKind, Program, Show, Sign, StatementKind};
 
-/// Which statements of `mind` only derive atoms nothing observes: rules whose head
-/// atoms are all positive, of predicates that no statement reads (in a body, a
-/// condition, an `#external`'s body) and `#show` does not show, with a plain head or
-/// a choice without bounds. Dropping them keeps the answer sets of the rest (a rule
-/// whose head occurs nowhere else only adds its head; a predicate and its classical
-/// negation count as one, since together they are a constraint), and their shown
-/// part. In the mind that is rule 41's `number_unobserved/2`: in the now part its
-/// `#count` over every past step and exogenous action is re-grounded at each step
-/// (the one-shot reasoner drops it in the grounder, `GroundConfig::drop_unused`,
-/// which cannot see across the parts of a session). Nothing is dropped from a
-/// program without `#show` (everything is shown) or with a statement this analysis
-/// does not look into (`#minimize`, `#show t : b`, `#project`, `#heuristic`,
-/// `#edge`, `#program`, `#include`).
+/// Which statements of `mind` (by index) derive only atoms that no statement reads (in
+/// a body, a condition, an `#external`'s body) and `#show` does not show, to a
+/// fixpoint (see the module doc). Nothing is dropped from a program without `#show`
+/// (everything is shown) or with a statement this analysis does not look into
+/// (`#minimize`, `#show t : b`, `#project`, `#heuristic`, `#edge`, `#program`,
+/// `#include`).
 pub fn unread_statements(mind: &Program) -> Vec<bool> {
     let n = mind.statements.len();
     let mut dropped = vec![false; n];
