@@ -217,26 +217,30 @@ impl Cumulative {
         }
         self.released[atom.get() as usize] = true;
         self.values.remove(&atom);
-        let rules = std::mem::take(&mut self.live.rules);
-        let mut kept = Vec::with_capacity(rules.len());
-        for r in rules {
+        // In place: the rules before the first one that mentions the atom stay where
+        // they are (a released guard's rules are usually the last ones added).
+        let mut rules = std::mem::take(&mut self.live.rules);
+        rules.retain_mut(|r| {
             let touches = r.head.contains(&atom)
                 || r.body.lits().any(|l| l.is_positive() && l.atom() == atom);
             if !touches {
-                kept.push(r);
-                continue;
+                return true;
             }
             for &h in &r.head {
                 self.rules_of[h.get() as usize] -= 1;
             }
-            if let Some(r) = self.without_released(&r) {
-                for &h in &r.head {
-                    self.rules_of[h.get() as usize] += 1;
+            match self.without_released(r) {
+                Some(kept) => {
+                    for &h in &kept.head {
+                        self.rules_of[h.get() as usize] += 1;
+                    }
+                    *r = kept;
+                    true
                 }
-                kept.push(r);
+                None => false,
             }
-        }
-        self.live.rules = kept;
+        });
+        self.live.rules = rules;
     }
 
     /// Sets the value of an external atom; `false` if it was released.
