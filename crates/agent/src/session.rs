@@ -48,8 +48,8 @@ use std::time::Instant;
 pub struct Config {
     /// Reason incrementally (one session per run) instead of grounding the whole
     /// program at every step. [default true: with the other defaults, on the six
-    /// scenarios median steps of 5.4-7.2 ms against 7.1-13.0 ms one-shot and slowest
-    /// steps of 7.3-12.2 ms against 8.6-15.1 ms; corridor R=10 median 35-38 ms against
+    /// scenarios median steps of 5.3-7.0 ms against 7.0-13.3 ms one-shot and slowest
+    /// steps of 7.4-9.3 ms against 8.5-15.5 ms; corridor R=10 median 37-42 ms against
     /// 70-73; see docs/PERFORMANCE.md, "Agent"]
     pub incremental: bool,
     /// Activity names a session has beyond the ones needed when it is made (each one
