@@ -143,16 +143,21 @@ pub fn split(mind: &Program, aia_start: usize, symbols: &SymbolTable) -> Result<
             .iter()
             .filter(|&&d| d)
             .count();
-    let kept = Program {
-        statements: mind
-            .statements
-            .iter()
-            .zip(&dropped)
-            .filter(|(_, d)| !**d)
-            .map(|(st, _)| st.clone())
-            .collect(),
+    let kept;
+    let mind = if dropped.contains(&true) {
+        kept = Program {
+            statements: mind
+                .statements
+                .iter()
+                .zip(&dropped)
+                .filter(|(_, d)| !**d)
+                .map(|(st, _)| st.clone())
+                .collect(),
+        };
+        &kept
+    } else {
+        mind
     };
-    let mind = &kept;
     let mut symbols = symbols.clone();
     let s = symbols.strings_mut();
     let id = |s: &mut aspire_base::Strings, n: &str| s.intern(n);
