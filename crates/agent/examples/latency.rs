@@ -5,7 +5,8 @@
 //! steps and the median / slowest step (grounding + solving of the step's reasoning
 //! call), and whether the goal was reached. The reasoner is the default one
 //! (`session::Config::default()`: incremental, two spare activity names);
-//! `--one-shot` grounds the whole program at every step instead; `--growing` keeps
+//! `--one-shot` grounds the whole program at every step instead (`--incremental`
+//! overrides it); `--growing` keeps
 //! one growing solver per incremental session; `--spare=N` gives an incremental
 //! session N activity names beyond those it needs (`session::Config::spare_names`);
 //! `--steps` prints every step's times and program size.

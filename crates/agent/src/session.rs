@@ -65,8 +65,10 @@ pub struct Config {
     /// In incremental mode, decide the first step of a session one-shot while a second
     /// thread grounds that step in the new session, which takes over at the next step.
     /// [default true: a session's first step grounds everything it will extend
-    /// (the externals make it about three times the one-shot program), so it was the
-    /// slowest step of every scenario; see docs/PERFORMANCE.md, "Agent"]
+    /// (the externals make it about three times the one-shot program: 13,890 rules
+    /// against 4,114 at step 1 of scenario 5): the scenarios' slowest steps were
+    /// 13.5-18 ms when the session reasoned it, 7.6-9.0 ms with the background start
+    /// (A/B of 6 runs); see docs/PERFORMANCE.md, "Agent"]
     pub background_start: bool,
 }
 

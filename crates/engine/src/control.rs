@@ -529,13 +529,11 @@ mod tests {
         ctl.add_text("t.lp", "p(X q.");
         assert_eq!(ctl.ground().err(), Some(Error::Parse));
     }
-}
 
-#[cfg(test)]
-mod send_check {
     #[test]
     fn a_control_can_move_to_another_thread() {
+        // The agent grounds a new session in a second thread.
         fn send<T: Send>() {}
-        send::<super::Control>();
+        send::<Control>();
     }
 }
