@@ -199,9 +199,6 @@ pub struct Session {
     /// Whether `base` is grounded.
     started: bool,
     calls: u32,
-    /// Whether the session has a growing solver (the only one that gains from closed
-    /// definitions).
-    growing: bool,
     /// The atoms of the session already sorted into `closable`.
     scanned: usize,
     /// The externals over time (`occurs/2`, `impossible/2`), by time, not closed yet.
@@ -234,7 +231,6 @@ impl Session {
             guard: None,
             started: false,
             calls: 0,
-            growing: growing_solver,
             scanned: 0,
             closable: std::collections::BTreeMap::new(),
         }
@@ -244,8 +240,10 @@ impl Session {
     /// reasoning step gives them rules (the AIA rules define the agent's occurrences and
     /// the impossibilities from the current step on, the history of a past step is
     /// grounded once), so the engine's solver can fix their consequences for good
-    /// (`Control::close_external`). Occurrences of exogenous actions stay open: each
-    /// step's diagnosis (rule 39) may assume them at any past step.
+    /// (`Control::close_external`; the plain solver's fact propagation keeps what
+    /// follows from them from step to step, see `aspire_engine`'s `facts` module).
+    /// Occurrences of exogenous actions stay open: each step's diagnosis (rule 39) may
+    /// assume them at any past step.
     fn close_past(&mut self, exogenous_actions: &BTreeSet<String>, k: u32) {
         let names = &self.ctl.program().atom_names;
         let t = self.ctl.symbols();
@@ -354,9 +352,7 @@ impl Session {
                 self.ctl.diagnostics().render(self.ctl.sources())
             ));
         }
-        if self.growing {
-            self.close_past(exogenous_actions, k);
-        }
+        self.close_past(exogenous_actions, k);
         let err = |e: aspire_engine::Error| format!("reasoning at step {k}: {e}");
         if let Some(old) = self.guard.take()
             && old != guard

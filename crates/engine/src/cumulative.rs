@@ -27,7 +27,12 @@
 //!
 //! - *plain* (the default): a fresh solver is built from the live program (the union
 //!   minus the pruned rules) at every solve call; nothing learnt is kept, but what a
-//!   release pruned is gone from the solver.
+//!   release pruned is gone from the solver. The fact propagation the solver's program
+//!   goes through is kept from call to call (`crate::facts`): what holds whatever the
+//!   externals' values follows each step and release, and each call propagates only
+//!   its values on a copy. A release then *retires* the released atom's rules in
+//!   place (found through the propagation's occurrence lists, not by a scan), and
+//!   the retired rules leave `live` when they are half of it.
 //! - *growing* ([`Control::set_growing_solver`]): one solver for the session
 //!   (`aspire_solve`'s `growing` module). Every external atom may receive rules in
 //!   later steps; its support clause and the unfounded-set check carry an activation
@@ -48,13 +53,18 @@
 //! # Invariants
 //! - `live` holds exactly the rules, minimize statements and directives of every
 //!   grounding step so far, minus the rules pruned by releases (no output table, no
-//!   atom names: the session's `program` keeps those).
-//! - `rules_of[a]` is the number of live rules whose head contains atom `a`.
-//! - A released atom never appears in a live rule (neither head nor positive body).
+//!   atom names: the session's `program` keeps those), plus the retired rules
+//!   (`retired[r]`), which no solver sees.
+//! - `rules_of[a]` is the number of live rules (not retired) whose head contains `a`.
+//! - A released atom never appears in a live rule that is not retired (neither head
+//!   nor positive body).
+//! - When `facts` is not stale, it has taken in every rule of `live`, every external
+//!   declaration and value, every release and closed definition (see its module).
 //! - When `synced`, the session's solver is a growing solver for the live program as
 //!   it was before the operations in `ops`.
 
 use crate::control::{Control, Error};
+use crate::facts::Facts;
 use aspire_base::HashMap;
 use aspire_program::{Atom, External, ExternalValue, GroundProgram, HeadKind, Rule};
 use aspire_solve::Solver;
@@ -83,6 +93,13 @@ pub(crate) struct Cumulative {
     growing: bool,
     /// How many times the solver was built from the whole live program.
     pub(crate) rebuilds: u32,
+    /// The plain solver's fact propagation, kept from one solve call to the next
+    /// (`None` until the first plain solver is built).
+    facts: Option<Facts>,
+    /// The rules of `live` retired by a release while `facts` follows the session:
+    /// they stay in place, out of every solver, until the next compaction.
+    retired: Vec<bool>,
+    retired_count: usize,
 }
 
 /// A change to hand to the growing solver.
@@ -134,6 +151,9 @@ impl Cumulative {
                 continue;
             } else {
                 self.values.insert(e.atom, e.value);
+                if let Some(f) = &mut self.facts {
+                    f.declare(e.atom);
+                }
             }
             if let Some(st) = &mut step {
                 st.externals.push(*e);
@@ -152,6 +172,10 @@ impl Cumulative {
         }
         if let Some(st) = step {
             self.ops.push(Op::Step(Box::new(st)));
+        }
+        self.retired.resize(self.live.rules.len(), false);
+        if let Some(f) = &mut self.facts {
+            f.append(self.rules_of.len(), &self.live.rules);
         }
         let offset = self.live.minimizes.len();
         self.live
@@ -217,30 +241,92 @@ impl Cumulative {
         }
         self.released[atom.get() as usize] = true;
         self.values.remove(&atom);
+        if let Some(mut f) = self.facts.take_if(|f| f.can_release(atom)) {
+            // The fact propagation follows: the atom's rules are found in its
+            // occurrence lists, and retired in place.
+            for r in f.release(&self.live.rules, atom) {
+                let r = r as usize;
+                if self.retired[r] {
+                    continue;
+                }
+                for &h in &self.live.rules[r].head {
+                    self.rules_of[h.get() as usize] -= 1;
+                }
+                match self.without_released(&self.live.rules[r]) {
+                    Some(kept) => {
+                        for &h in &kept.head {
+                            self.rules_of[h.get() as usize] += 1;
+                        }
+                        self.live.rules[r] = kept;
+                        f.changed(&self.live.rules, r, atom);
+                    }
+                    None => {
+                        self.retired[r] = true;
+                        self.retired_count += 1;
+                        f.retire(&self.live.rules, r);
+                    }
+                }
+            }
+            self.facts = Some(f);
+            return;
+        }
+        if let Some(f) = &mut self.facts {
+            f.make_stale();
+        }
         // In place: the rules before the first one that mentions the atom stay where
         // they are (a released guard's rules are usually the last ones added).
         let mut rules = std::mem::take(&mut self.live.rules);
-        rules.retain_mut(|r| {
-            let touches = r.head.contains(&atom)
-                || r.body.lits().any(|l| l.is_positive() && l.atom() == atom);
+        let mut r = 0;
+        let retired = std::mem::take(&mut self.retired);
+        rules.retain_mut(|rule| {
+            r += 1;
+            if retired[r - 1] {
+                return false;
+            }
+            let touches = rule.head.contains(&atom)
+                || rule
+                    .body
+                    .lits()
+                    .any(|l| l.is_positive() && l.atom() == atom);
             if !touches {
                 return true;
             }
-            for &h in &r.head {
+            for &h in &rule.head {
                 self.rules_of[h.get() as usize] -= 1;
             }
-            match self.without_released(r) {
+            match self.without_released(rule) {
                 Some(kept) => {
                     for &h in &kept.head {
                         self.rules_of[h.get() as usize] += 1;
                     }
-                    *r = kept;
+                    *rule = kept;
                     true
                 }
                 None => false,
             }
         });
         self.live.rules = rules;
+        self.retired = vec![false; self.live.rules.len()];
+        self.retired_count = 0;
+    }
+
+    /// Removes the retired rules from `live` (the fact propagation is rebuilt at the
+    /// next solve call).
+    fn compact(&mut self) {
+        if self.retired_count == 0 {
+            return;
+        }
+        let mut r = 0;
+        let retired = std::mem::take(&mut self.retired);
+        self.live.rules.retain(|_| {
+            r += 1;
+            !retired[r - 1]
+        });
+        self.retired = vec![false; self.live.rules.len()];
+        self.retired_count = 0;
+        if let Some(f) = &mut self.facts {
+            f.make_stale();
+        }
     }
 
     /// Sets the value of an external atom; `false` if it was released.
@@ -251,7 +337,11 @@ impl Cumulative {
         if value == ExternalValue::Release {
             self.release(atom);
         } else {
+            self.grow(atom.get());
             self.values.insert(atom, value);
+            if let Some(f) = &mut self.facts {
+                f.declare(atom);
+            }
             if self.growing {
                 self.ops.push(Op::Value(atom, value));
             }
@@ -267,6 +357,9 @@ impl Cumulative {
             return false;
         }
         self.values.remove(&atom);
+        if let Some(f) = &mut self.facts {
+            f.close(&self.live.rules, atom);
+        }
         if self.growing {
             self.ops.push(Op::Close(atom));
         }
@@ -303,6 +396,7 @@ impl Cumulative {
         // The growing solver could not follow (or there is none): build one afresh.
         self.rebuilds += 1;
         if self.growing {
+            self.compact();
             self.live.externals = self.sorted_values();
             let result = Solver::new_growing(&self.live, config);
             self.live.externals.clear();
@@ -332,35 +426,43 @@ impl Cumulative {
 
     /// A plain solver for the live program with the externals' current values.
     pub(crate) fn solver(&mut self, config: &aspire_solve::SolveConfig) -> Result<Solver, Error> {
-        let rules_before = self.live.rules.len();
-        self.live.externals.clear();
-        for External { atom: a, value: v } in self.sorted_values() {
-            // An external is defined by its rules (if any) plus the rule of its value:
-            // `True` a fact, `Free` a choice, `False` nothing (an external without
-            // rules and value `False` is simply an atom without rules).
-            match v {
-                ExternalValue::True => self.live.rules.push(Rule::fact(a)),
-                ExternalValue::Free if self.rules_of[a.get() as usize] == 0 => {
-                    self.live.externals.push(External { atom: a, value: v })
-                }
-                ExternalValue::Free => self.live.rules.push(Rule::choice(vec![a], Vec::new())),
-                ExternalValue::False | ExternalValue::Release => {}
-            }
-        }
         let start = std::time::Instant::now();
-        // The solver is built from the live program after fact propagation (see the
-        // `simplify` module: rules over atoms that ended up without rules, literals of
-        // atoms that became facts).
-        let result = Solver::new(&crate::simplify::propagate(&self.live), config);
+        let program = self.solver_program();
+        let result = Solver::new(&program, config);
         self.build_time = start.elapsed();
-        self.live.rules.truncate(rules_before);
-        self.live.externals.clear();
         result.map_err(|e| Error::Solve(e.to_string()))
+    }
+
+    /// The program a plain solver is built from: the live program with the rules of
+    /// the externals' values, after fact propagation (see the `simplify` and `facts`
+    /// modules: rules over atoms that ended up without rules, literals of atoms that
+    /// became facts).
+    fn solver_program(&mut self) -> GroundProgram {
+        // Retired rules are dropped once they are half of the rules (the propagation
+        // is rebuilt then).
+        if self.retired_count > 1024 && 2 * self.retired_count > self.live.rules.len() {
+            self.compact();
+        }
+        let values = self.sorted_values();
+        let facts = self.facts.get_or_insert_with(Facts::new);
+        if facts.is_stale() {
+            let mut external = vec![false; self.rules_of.len()];
+            for &a in self.values.keys() {
+                external[a.get() as usize] = true;
+            }
+            facts.rebuild(
+                self.rules_of.len(),
+                &self.live.rules,
+                &self.retired,
+                &external,
+            );
+        }
+        facts.program(&self.live, &self.retired, &values, &self.rules_of)
     }
 
     /// The number of live rules (for statistics).
     pub(crate) fn live_rules(&self) -> usize {
-        self.live.rules.len()
+        self.live.rules.len() - self.retired_count
     }
 }
 
@@ -397,6 +499,10 @@ impl Control {
     /// default; see the module documentation). Call it after [`Control::set_cumulative`].
     pub fn set_growing_solver(&mut self, on: bool) {
         if let Some(c) = &mut self.cumulative {
+            if on {
+                c.compact();
+                c.facts = None;
+            }
             c.growing = on;
             c.synced = false;
             c.ops.clear();
@@ -480,5 +586,205 @@ mod tests {
         assert_eq!(c.rules_of[3], 2);
         assert_eq!(c.rules_of[1], 0);
         assert!(!c.assign(atom(2), ExternalValue::True));
+    }
+
+    /// The program a plain solver is built from, computed from scratch: the live
+    /// rules (the retired ones out) and the values' rules, after `simplify::propagate`.
+    fn from_scratch(c: &Cumulative) -> GroundProgram {
+        let mut p = crate::simplify::without_rules(&c.live);
+        p.rules = c
+            .live
+            .rules
+            .iter()
+            .zip(&c.retired)
+            .filter(|(_, retired)| !**retired)
+            .map(|(r, _)| r.clone())
+            .collect();
+        for External { atom: a, value: v } in c.sorted_values() {
+            match v {
+                ExternalValue::True => p.rules.push(Rule::fact(a)),
+                ExternalValue::Free if c.rules_of[a.get() as usize] == 0 => {
+                    p.externals.push(External { atom: a, value: v })
+                }
+                ExternalValue::Free => p.rules.push(Rule::choice(vec![a], Vec::new())),
+                ExternalValue::False | ExternalValue::Release => {}
+            }
+        }
+        crate::simplify::propagate(&p).into_owned()
+    }
+
+    /// `p` with its rules as a set (sorted, without repeats): which rule of an atom
+    /// made it true, and so where its fact is, depends on the order of propagation.
+    fn normalised(mut p: GroundProgram) -> GroundProgram {
+        p.rules.sort_by_cached_key(|r| format!("{r:?}"));
+        p.rules.dedup();
+        p
+    }
+
+    /// A small deterministic generator (SplitMix64).
+    struct Rng(u64);
+    impl Rng {
+        fn below(&mut self, n: u64) -> u64 {
+            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = self.0;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            (z ^ (z >> 31)) % n
+        }
+    }
+
+    /// A random grounding step over atoms `1..=n`: rules of every kind, external
+    /// declarations of every value, releases.
+    fn random_step(rng: &mut Rng, n: u32) -> GroundProgram {
+        let mut p = GroundProgram::new();
+        p.atom_count = n;
+        let pick = |rng: &mut Rng| atom(1 + rng.below(n as u64) as u32);
+        let body = |rng: &mut Rng| -> Vec<aspire_program::AtomLit> {
+            (0..rng.below(3))
+                .map(|_| {
+                    let a = pick(rng);
+                    if rng.below(3) == 0 { a.neg() } else { a.pos() }
+                })
+                .collect()
+        };
+        for _ in 0..1 + rng.below(6) {
+            match rng.below(14) {
+                0..=1 => p.add_fact(pick(rng)),
+                2..=6 => {
+                    let (h, b) = (pick(rng), body(rng));
+                    p.add_normal(h, b);
+                }
+                7 => {
+                    let (h, b) = (vec![pick(rng), pick(rng)], body(rng));
+                    p.add_choice(h, b);
+                }
+                8 => {
+                    let (h, b) = (vec![pick(rng), pick(rng)], body(rng));
+                    p.add_rule(Rule::disjunctive(h, b));
+                }
+                9 => {
+                    let b = body(rng);
+                    if !b.is_empty() {
+                        p.add_constraint(b);
+                    }
+                }
+                10 => {
+                    let lits = body(rng)
+                        .into_iter()
+                        .map(|lit| aspire_program::WeightedLit {
+                            lit,
+                            weight: 1 + rng.below(2) as i64,
+                        })
+                        .collect();
+                    p.add_rule(Rule {
+                        kind: HeadKind::Disjunctive,
+                        head: vec![pick(rng)],
+                        body: Body::Weight {
+                            bound: rng.below(3) as i64,
+                            lits,
+                        },
+                    });
+                }
+                _ => {
+                    let value = [
+                        ExternalValue::True,
+                        ExternalValue::False,
+                        ExternalValue::Free,
+                        ExternalValue::Release,
+                    ][rng.below(4) as usize];
+                    p.add_external(pick(rng), value);
+                }
+            }
+        }
+        p
+    }
+
+    #[test]
+    fn the_kept_propagation_equals_one_from_scratch() {
+        let mut rng = Rng(11);
+        let (mut rebuilds, mut solves) = ([0, 0], 0);
+        for session in 0..3000 {
+            let mut c = Cumulative::default();
+            let mut log: Vec<String> = Vec::new();
+            let mut n = 2 + rng.below(4) as u32;
+            let open = session % 2 == 0;
+            for step in 0..1 + rng.below(8) {
+                if rng.below(3) == 0 {
+                    n += 1 + rng.below(3) as u32;
+                }
+                let mut st = random_step(&mut rng, n);
+                if step == 0 && open {
+                    // Every atom external from the start, as in the agent's sessions:
+                    // the kept propagation follows without rebuilds but for releases.
+                    st.atom_count = n + 24;
+                    for a in 1..=n + 24 {
+                        st.add_external(atom(a), ExternalValue::False);
+                    }
+                }
+                log.push(format!("append {:?} ext {:?}", st.rules, st.externals));
+                c.append(&st);
+                for _ in 0..rng.below(3) {
+                    let a = atom(1 + rng.below(n as u64) as u32);
+                    let v = [
+                        ExternalValue::Release,
+                        ExternalValue::True,
+                        ExternalValue::Free,
+                        ExternalValue::False,
+                    ][rng.below(4) as usize];
+                    log.push(format!("assign {a:?} {v:?}"));
+                    c.assign(a, v);
+                }
+                if rng.below(3) > 0 {
+                    let got = normalised(c.solver_program());
+                    let want = normalised(from_scratch(&c));
+                    assert_eq!(
+                        got,
+                        want,
+                        "session {session}, step {step}: {:?}\n{}",
+                        c.live,
+                        log.join("\n")
+                    );
+                    log.push("solve".into());
+                    solves += 1;
+                }
+            }
+            let r = c.facts.as_ref().map_or(0, |f| f.rebuilds);
+            rebuilds[usize::from(open)] += r;
+        }
+        println!("rebuilds (closed, open sessions): {rebuilds:?} in {solves} solve calls");
+        // Where every atom is external, only a release of a true atom rebuilds.
+        assert!(
+            rebuilds[1] < solves / 4,
+            "{rebuilds:?} rebuilds in {solves} solve calls"
+        );
+    }
+
+    #[test]
+    fn a_release_retires_rules_in_place_when_propagation_follows() {
+        let mut c = Cumulative::default();
+        let mut p = GroundProgram::new();
+        p.atom_count = 3;
+        p.rules.push(Rule::normal(atom(1), vec![atom(2).pos()]));
+        p.rules.push(Rule::normal(atom(3), vec![atom(2).neg()]));
+        p.rules.push(Rule::disjunctive(
+            vec![atom(2), atom(3)],
+            vec![atom(1).pos()],
+        ));
+        p.externals.push(External {
+            atom: atom(2),
+            value: ExternalValue::True,
+        });
+        c.append(&p);
+        // The first solver program builds the kept propagation.
+        assert_eq!(normalised(c.solver_program()), normalised(from_scratch(&c)));
+        c.release(atom(2));
+        assert_eq!(c.live_rules(), 2);
+        assert_eq!(c.live.rules.len(), 3, "retired in place");
+        assert_eq!(c.retired, [true, false, false]);
+        // `3 :- not 2.` is the fact `3.`; `3 :- 1.` has a body without rules.
+        let q = c.solver_program();
+        assert_eq!(normalised(q.clone()), normalised(from_scratch(&c)));
+        assert_eq!(q.rules, vec![Rule::fact(atom(3))]);
+        assert_eq!(c.facts.as_ref().map(|f| f.rebuilds), Some(1));
     }
 }

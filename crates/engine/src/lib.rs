@@ -7,6 +7,7 @@
 
 pub mod control;
 mod cumulative;
+mod facts;
 pub mod loader;
 mod models;
 mod simplify;

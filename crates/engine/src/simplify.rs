@@ -9,8 +9,9 @@
 //! grounded while later steps may still add rules for its atoms (the externals), and
 //! every past step's rules stay. clasp's preprocessing removes such rules; here
 //! [`propagate`] does it once, to a fixpoint, on the program every solver is built
-//! from (one-shot, the first step of a multi-shot session, each plain cumulative
-//! rebuild):
+//! from (one-shot, the first step of a multi-shot session; a cumulative session's
+//! plain solvers get the same from `crate::facts`, which keeps the propagation from
+//! one solve call to the next):
 //!
 //! - an atom with no rules (and not external) is false;
 //! - a rule with a false positive body literal, or a negative literal of a true atom,
@@ -38,11 +39,20 @@ use aspire_program::{Atom, AtomLit, Body, GroundProgram, HeadKind, Rule};
 use std::borrow::Cow;
 
 /// The truth of an atom known so far.
-#[derive(Copy, Clone, PartialEq, Eq)]
-enum Truth {
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub(crate) enum Truth {
     Open,
     True,
     False,
+}
+
+/// Where each literal and atom occurs: the rules with a literal (by [`lit_index`]) in
+/// their normal body, and the rules with an atom in their head. [`propagate`] builds
+/// them once per program ([`Rows`]); the cumulative session's incremental propagation
+/// (`crate::facts`) keeps growable lists.
+pub(crate) trait Occurrences {
+    fn in_body(&self, lit: usize) -> &[u32];
+    fn in_head(&self, atom: usize) -> &[u32];
 }
 
 /// A walk over `(key, rule)` pairs, calling its argument on each.
@@ -71,96 +81,199 @@ impl Rows {
         Rows { start, items }
     }
 
-    fn row(&self, k: usize) -> std::ops::Range<usize> {
-        self.start[k] as usize..self.start[k + 1] as usize
+    fn row(&self, k: usize) -> &[u32] {
+        &self.items[self.start[k] as usize..self.start[k + 1] as usize]
     }
 }
 
-/// The propagation state.
-struct Prop<'p> {
-    rules: &'p [Rule],
-    truth: Vec<Truth>,
-    /// Whether each atom is external (open: see the module doc).
-    open: Vec<bool>,
-    /// The number of live rules with each atom in the head.
-    supports: Vec<u32>,
-    /// The rules with each literal in their normal body (by `lit_index`).
-    occurs: Rows,
-    /// The rules with each atom in the head.
-    heads: Rows,
-    alive: Vec<bool>,
-    /// Rules never dropped: facts, and rules with an external atom in the head.
-    kept: Vec<bool>,
-    /// Rules whose body became true and made their single head atom true.
-    derived: Vec<bool>,
-    /// The body literals of each normal rule not known true yet.
-    open_lits: Vec<u32>,
-    queue: Vec<Atom>,
+/// The occurrence lists of one program.
+struct Index {
+    body: Rows,
+    head: Rows,
 }
 
-fn lit_index(l: AtomLit) -> usize {
+impl Occurrences for Index {
+    fn in_body(&self, lit: usize) -> &[u32] {
+        self.body.row(lit)
+    }
+    fn in_head(&self, atom: usize) -> &[u32] {
+        self.head.row(atom)
+    }
+}
+
+/// What propagation knows: per atom its truth and live supports, per rule whether it
+/// is alive, whether it made its head true, and its body literals not known true yet.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Marks {
+    pub(crate) truth: Vec<Truth>,
+    /// The number of live rules with each atom in the head.
+    pub(crate) supports: Vec<u32>,
+    pub(crate) alive: Vec<bool>,
+    /// Rules whose body became true and made their single head atom true.
+    pub(crate) derived: Vec<bool>,
+    /// The body literals of each normal rule not known true yet.
+    pub(crate) open_lits: Vec<u32>,
+    pub(crate) queue: Vec<Atom>,
+}
+
+impl Marks {
+    /// Room for atoms below `n` and `rules` rules (new atoms open, new rules alive).
+    pub(crate) fn grow(&mut self, n: usize, rules: usize) {
+        if self.truth.len() < n {
+            self.truth.resize(n, Truth::Open);
+            self.supports.resize(n, 0);
+        }
+        if self.alive.len() < rules {
+            self.alive.resize(rules, true);
+            self.derived.resize(rules, false);
+            self.open_lits.resize(rules, 0);
+        }
+    }
+}
+
+pub(crate) fn lit_index(l: AtomLit) -> usize {
     2 * l.atom().get() as usize + usize::from(!l.is_positive())
 }
 
-impl Prop<'_> {
-    fn set(&mut self, a: Atom, t: Truth) -> bool {
+/// One propagation run over `rules` with the occurrence lists `occ`.
+pub(crate) struct Prop<'a, O: Occurrences> {
+    pub(crate) rules: &'a [Rule],
+    pub(crate) occ: &'a O,
+    /// Atoms never false for want of rules.
+    pub(crate) open: &'a [bool],
+    /// Rules never dropped (`None`: the facts).
+    pub(crate) kept: Option<&'a [bool]>,
+    pub(crate) m: &'a mut Marks,
+}
+
+impl<O: Occurrences> Prop<'_, O> {
+    pub(crate) fn set(&mut self, a: Atom, t: Truth) -> bool {
         let i = a.get() as usize;
-        if self.truth[i] != Truth::Open {
+        if self.m.truth[i] != Truth::Open {
             return false;
         }
-        self.truth[i] = t;
-        self.queue.push(a);
+        self.m.truth[i] = t;
+        self.m.queue.push(a);
         true
     }
 
-    fn kill(&mut self, r: usize) {
-        if !self.alive[r] || self.kept[r] {
+    fn is_kept(&self, r: usize) -> bool {
+        match self.kept {
+            Some(k) => k[r],
+            None => self.rules[r].is_fact(),
+        }
+    }
+
+    /// Rule `r` can never fire: it no longer supports its head atoms.
+    pub(crate) fn kill(&mut self, r: usize) {
+        if !self.m.alive[r] || self.is_kept(r) {
             return;
         }
-        self.alive[r] = false;
+        self.retire(r);
+    }
+
+    /// [`Prop::kill`] for a rule that is kept as well (the cumulative session's rules
+    /// of a released atom).
+    pub(crate) fn retire(&mut self, r: usize) {
+        if !self.m.alive[r] {
+            return;
+        }
+        self.m.alive[r] = false;
         for &h in &self.rules[r].head {
             let i = h.get() as usize;
-            self.supports[i] -= 1;
-            if self.supports[i] == 0 && !self.open[i] {
+            self.m.supports[i] -= 1;
+            if self.m.supports[i] == 0 && !self.open[i] {
                 self.set(h, Truth::False);
             }
         }
     }
 
-    /// A literal of normal body `r` became true.
-    fn body_lit_true(&mut self, r: usize) {
-        if !self.alive[r] {
-            return;
-        }
-        self.open_lits[r] -= 1;
+    /// Rule `r`, alive and with no body literal left open: a normal rule makes its
+    /// head true (weight bodies are left to the solver).
+    pub(crate) fn fire(&mut self, r: usize) {
         let rule = &self.rules[r];
-        if self.open_lits[r] == 0 && rule.kind == HeadKind::Disjunctive && rule.head.len() == 1 {
+        if self.m.alive[r]
+            && self.m.open_lits[r] == 0
+            && rule.kind == HeadKind::Disjunctive
+            && rule.head.len() == 1
+            && matches!(rule.body, Body::Normal(_))
+        {
             let h = rule.head[0];
             if self.set(h, Truth::True) {
-                self.derived[r] = true;
+                self.m.derived[r] = true;
             }
         }
     }
 
-    fn run(&mut self) {
-        while let Some(a) = self.queue.pop() {
-            let t = self.truth[a.get() as usize];
+    /// Takes rule `r` in (its supports counted, its head and body in the occurrence
+    /// lists): applies what the truths known so far say of it, all of them propagated
+    /// (the queue is empty).
+    pub(crate) fn add(&mut self, r: usize) {
+        debug_assert!(self.m.queue.is_empty(), "add after run");
+        let rule = &self.rules[r];
+        let lits = match &rule.body {
+            Body::Normal(ls) => &ls[..],
+            Body::Weight { .. } => &[],
+        };
+        self.m.open_lits[r] = lits.len() as u32;
+        if rule.is_fact() {
+            self.set(rule.head[0], Truth::True);
+            return;
+        }
+        if !self.m.alive[r] {
+            return;
+        }
+        for &l in lits {
+            match self.m.truth[l.atom().get() as usize] {
+                Truth::Open => {}
+                t if (t == Truth::True) == l.is_positive() => self.m.open_lits[r] -= 1,
+                _ => {
+                    self.kill(r);
+                    return;
+                }
+            }
+        }
+        if rule.kind == HeadKind::Disjunctive
+            && rule
+                .head
+                .iter()
+                .any(|h| self.m.truth[h.get() as usize] == Truth::True)
+        {
+            self.kill(r);
+            return;
+        }
+        self.fire(r);
+    }
+
+    /// A literal of normal body `r` became true.
+    fn body_lit_true(&mut self, r: usize) {
+        if !self.m.alive[r] {
+            return;
+        }
+        self.m.open_lits[r] -= 1;
+        self.fire(r);
+    }
+
+    /// Propagates the queued atoms to a fixpoint.
+    pub(crate) fn run(&mut self) {
+        while let Some(a) = self.m.queue.pop() {
+            let t = self.m.truth[a.get() as usize];
             let (holds, fails) = match t {
                 Truth::True => (a.pos(), a.neg()),
                 Truth::False => (a.neg(), a.pos()),
                 Truth::Open => unreachable!("only decided atoms are queued"),
             };
-            for k in self.occurs.row(lit_index(fails)) {
-                self.kill(self.occurs.items[k] as usize);
+            let occ = self.occ;
+            for &r in occ.in_body(lit_index(fails)) {
+                self.kill(r as usize);
             }
-            for k in self.occurs.row(lit_index(holds)) {
-                self.body_lit_true(self.occurs.items[k] as usize);
+            for &r in occ.in_body(lit_index(holds)) {
+                self.body_lit_true(r as usize);
             }
             if t == Truth::True {
-                for k in self.heads.row(a.get() as usize) {
-                    let r = self.heads.items[k] as usize;
-                    if self.rules[r].kind == HeadKind::Disjunctive {
-                        self.kill(r);
+                for &r in occ.in_head(a.get() as usize) {
+                    if self.rules[r as usize].kind == HeadKind::Disjunctive {
+                        self.kill(r as usize);
                     }
                 }
             }
@@ -206,6 +319,63 @@ fn nothing_to_do(p: &GroundProgram, open: &[bool]) -> bool {
     })
 }
 
+/// An empty program with everything of `p` but its rules and externals.
+pub(crate) fn without_rules(p: &GroundProgram) -> GroundProgram {
+    GroundProgram {
+        atom_count: p.atom_count,
+        minimizes: p.minimizes.clone(),
+        projections: p.projections.clone(),
+        assumptions: p.assumptions.clone(),
+        heuristics: p.heuristics.clone(),
+        edges: p.edges.clone(),
+        cr_minimizes: p.cr_minimizes.clone(),
+        ..GroundProgram::default()
+    }
+}
+
+/// Rule `rule` (number `r` of the propagation `m`) as propagation leaves it, if it
+/// stays: kept rules as they are, derived ones as facts, true literals out of bodies
+/// and true atoms out of choice heads.
+pub(crate) fn simplified(rule: &Rule, r: usize, kept: bool, m: &Marks) -> Option<Rule> {
+    if kept {
+        return Some(rule.clone());
+    }
+    if m.derived[r] {
+        // Its head became true through it: a fact in its place.
+        return Some(Rule::fact(rule.head[0]));
+    }
+    if !m.alive[r] {
+        return None;
+    }
+    let head: Vec<Atom> = match rule.kind {
+        // A live disjunctive rule has no true head atom.
+        HeadKind::Disjunctive => rule.head.clone(),
+        HeadKind::Choice => rule
+            .head
+            .iter()
+            .copied()
+            .filter(|&h| m.truth[h.get() as usize] != Truth::True)
+            .collect(),
+    };
+    if rule.kind == HeadKind::Choice && head.is_empty() {
+        return None;
+    }
+    let body = match &rule.body {
+        Body::Normal(ls) => Body::Normal(
+            ls.iter()
+                .copied()
+                .filter(|l| m.truth[l.atom().get() as usize] == Truth::Open)
+                .collect(),
+        ),
+        b => b.clone(),
+    };
+    Some(Rule {
+        kind: rule.kind,
+        head,
+        body,
+    })
+}
+
 /// The program `p` after fact propagation (see the module doc); `p` itself when
 /// propagation changes nothing. Its externals are kept and stay open (never false
 /// here, whatever their value), and so do the rules with an external atom in the head.
@@ -220,105 +390,64 @@ pub(crate) fn propagate(p: &GroundProgram) -> Cow<'_, GroundProgram> {
     if nothing_to_do(p, &open) {
         return Cow::Borrowed(p);
     }
-    let occurs = Rows::build(2 * n, &|f| {
-        for (r, rule) in p.rules.iter().enumerate() {
-            if let Body::Normal(ls) = &rule.body {
-                for &l in ls {
-                    f(lit_index(l), r as u32);
+    let index = Index {
+        body: Rows::build(2 * n, &|f| {
+            for (r, rule) in p.rules.iter().enumerate() {
+                if let Body::Normal(ls) = &rule.body {
+                    for &l in ls {
+                        f(lit_index(l), r as u32);
+                    }
                 }
             }
-        }
-    });
-    let heads = Rows::build(n, &|f| {
-        for (r, rule) in p.rules.iter().enumerate() {
-            for &h in &rule.head {
-                f(h.get() as usize, r as u32);
+        }),
+        head: Rows::build(n, &|f| {
+            for (r, rule) in p.rules.iter().enumerate() {
+                for &h in &rule.head {
+                    f(h.get() as usize, r as u32);
+                }
             }
-        }
-    });
+        }),
+    };
+    let kept: Vec<bool> = p
+        .rules
+        .iter()
+        .map(|rule| rule.is_fact() || rule.head.iter().any(|h| open[h.get() as usize]))
+        .collect();
+    let mut m = Marks::default();
+    m.grow(n, p.rules.len());
     let mut st = Prop {
         rules: &p.rules,
-        truth: vec![Truth::Open; n],
-        supports: (0..n).map(|a| heads.row(a).len() as u32).collect(),
-        open,
-        occurs,
-        heads,
-        alive: vec![true; p.rules.len()],
-        kept: vec![false; p.rules.len()],
-        derived: vec![false; p.rules.len()],
-        open_lits: vec![0; p.rules.len()],
-        queue: Vec::new(),
+        occ: &index,
+        open: &open,
+        kept: Some(&kept),
+        m: &mut m,
     };
     for (r, rule) in p.rules.iter().enumerate() {
-        st.kept[r] = rule.is_fact() || rule.head.iter().any(|h| st.open[h.get() as usize]);
+        for &h in &rule.head {
+            st.m.supports[h.get() as usize] += 1;
+        }
         if let Body::Normal(ls) = &rule.body {
-            st.open_lits[r] = ls.len() as u32;
+            st.m.open_lits[r] = ls.len() as u32;
         }
         if rule.is_fact() {
             st.set(rule.head[0], Truth::True);
         }
     }
     for i in 1..n {
-        if st.supports[i] == 0 && !st.open[i] {
+        if st.m.supports[i] == 0 && !st.open[i] {
             st.set(Atom::new(i as u32), Truth::False);
         }
     }
     st.run();
 
-    let mut out = GroundProgram {
-        atom_count: p.atom_count,
-        minimizes: p.minimizes.clone(),
-        externals: p.externals.clone(),
-        projections: p.projections.clone(),
-        assumptions: p.assumptions.clone(),
-        heuristics: p.heuristics.clone(),
-        edges: p.edges.clone(),
-        cr_minimizes: p.cr_minimizes.clone(),
-        ..GroundProgram::default()
-    };
-    let truth = |l: AtomLit| match st.truth[l.atom().get() as usize] {
-        Truth::Open => None,
-        Truth::True => Some(l.is_positive()),
-        Truth::False => Some(!l.is_positive()),
-    };
-    for (r, rule) in p.rules.iter().enumerate() {
-        if st.kept[r] {
-            out.rules.push(rule.clone());
-            continue;
-        }
-        if st.derived[r] {
-            // Its head became true through it: a fact in its place.
-            out.rules.push(Rule::fact(rule.head[0]));
-            continue;
-        }
-        if !st.alive[r] {
-            continue;
-        }
-        let head: Vec<Atom> = match rule.kind {
-            // A live disjunctive rule has no true head atom.
-            HeadKind::Disjunctive => rule.head.clone(),
-            HeadKind::Choice => rule
-                .head
-                .iter()
-                .copied()
-                .filter(|&h| st.truth[h.get() as usize] != Truth::True)
-                .collect(),
-        };
-        if rule.kind == HeadKind::Choice && head.is_empty() {
-            continue;
-        }
-        let body = match &rule.body {
-            Body::Normal(ls) => {
-                Body::Normal(ls.iter().copied().filter(|&l| truth(l).is_none()).collect())
-            }
-            b => b.clone(),
-        };
-        out.rules.push(Rule {
-            kind: rule.kind,
-            head,
-            body,
-        });
-    }
+    let mut out = without_rules(p);
+    out.externals = p.externals.clone();
+    out.rules = p
+        .rules
+        .iter()
+        .enumerate()
+        .filter_map(|(r, rule)| simplified(rule, r, kept[r], &m))
+        .collect();
     Cow::Owned(out)
 }
 

@@ -8,9 +8,11 @@
 //! Two generators, any rules (positive cycles within and across steps) and rules
 //! without positive cycles, each with and without weak constraints (then the optimal
 //! models and their costs must agree). The session's growing solver must follow every
-//! step: it is built once, at the first solve call. A third setting leaves one
-//! predicate undeclared, so that normal atoms get rules in several steps; it compares
-//! the growing solver with a plain one built at every call.
+//! step: it is built once, at the first solve call; the session's plain solver (built
+//! at every call from the live program, its fact propagation kept from call to call)
+//! must agree as well. A third setting leaves one predicate undeclared, so that normal
+//! atoms get rules in several steps; it compares the growing solver with a plain one
+//! built at every call.
 
 use aspire_engine::{Control, ExternalValue, Options, Part, Symbol};
 
@@ -261,17 +263,22 @@ fn run(seed: u64, kind: Kind) -> (u32, u32) {
             }
         }
         let got = answers(&mut ctls[0]);
+        let plain = answers(&mut ctls[1]);
         let want = if kind.closed {
-            answers(&mut ctls[1])
+            plain.clone()
         } else {
             one_shot(&statements, &guards)
         };
-        assert_eq!(
-            got,
-            want,
-            "seed {seed}, step {i} ({kind:?})\nstatements:\n{}\nguards: {guards:?}",
-            statements.join("\n")
-        );
+        // The growing solver, and the plain one (its fact propagation kept from call
+        // to call), against the reference.
+        for (what, answer) in [("growing", &got), ("plain", &plain)] {
+            assert_eq!(
+                answer,
+                &want,
+                "{what}: seed {seed}, step {i} ({kind:?})\nstatements:\n{}\nguards: {guards:?}",
+                statements.join("\n")
+            );
+        }
         // A second call without changes sees the same answer sets.
         if rng.below(4) == 0 {
             assert_eq!(answers(&mut ctls[0]), got, "seed {seed}, step {i}, again");

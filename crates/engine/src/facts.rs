@@ -1,0 +1,335 @@
+//! Incremental fact propagation for a cumulative session.
+//!
+//! # The idea
+//! A plain cumulative solve builds its solver from the live program after fact
+//! propagation (`crate::simplify`). Done from scratch, that propagation costs as much
+//! as a pass over every live rule with occurrence lists built anew, and a session's
+//! live program only grows: in the AIA agent's sessions most of what it finds at step
+//! k it found at step k-1 already (the history fixes the past, and the past keeps its
+//! rules). [`Facts`] keeps what is known *whatever the externals' values* from one
+//! solve call to the next, and each call starts from a copy of it:
+//!
+//! - the kept layer: facts and what definite rules derive from them are true; an atom
+//!   that is not external and has no live rule is false (a released atom too); the
+//!   rules these truths defeat are dead. It follows each grounding step (new rules are
+//!   matched against the truths known, new atoms without rules are false) and each
+//!   release (the released atom's rules are retired, the atom is false), all of which
+//!   only add truths;
+//! - per solve call ([`Facts::program`]): the external values on top of a copy of the
+//!   kept layer (`True` a fact, `Free` without rules open, `Free` with rules a choice,
+//!   `False` and no rules false), propagated to a fixpoint; the output is the program
+//!   [`crate::simplify::propagate`] makes of the live program with the values' rules,
+//!   rule for rule (the propagation's fixpoint does not depend on the order in which
+//!   truths are found; a test compares the two).
+//!
+//! What would take a truth back (a rule for an atom the kept layer made false, an
+//! external declared over such an atom, the release of a true atom) makes the kept
+//! layer *stale*; the next solve call rebuilds it from the live rules, as
+//! [`Facts::rebuild`] does at a session's first call.
+//!
+//! The occurrence lists grow with the rules (one short list per literal and per head
+//! atom); the session's released rules stay in place as *retired* rules (the session
+//! compacts its rule vector now and then and rebuilds the kept layer then).
+
+use crate::simplify::{Marks, Occurrences, Prop, Truth, lit_index, simplified, without_rules};
+use aspire_program::{Atom, Body, External, ExternalValue, GroundProgram, Rule};
+use smallvec::SmallVec;
+
+type List = SmallVec<[u32; 4]>;
+
+/// Growable occurrence lists.
+#[derive(Debug, Default)]
+struct Lists {
+    body: Vec<List>,
+    head: Vec<List>,
+}
+
+impl Occurrences for Lists {
+    fn in_body(&self, lit: usize) -> &[u32] {
+        &self.body[lit]
+    }
+    fn in_head(&self, atom: usize) -> &[u32] {
+        &self.head[atom]
+    }
+}
+
+/// The kept layer of a cumulative session's fact propagation (see the module doc).
+#[derive(Debug, Default)]
+pub(crate) struct Facts {
+    lists: Lists,
+    /// Atoms declared external and not released (never false for want of rules here).
+    external: Vec<bool>,
+    marks: Marks,
+    /// The rules taken in so far (a prefix of the session's rule vector).
+    rules: usize,
+    /// The atoms taken in so far (below it, an atom that is not external and has no
+    /// rule is false).
+    atoms: usize,
+    /// Whether something took a truth back since the last rebuild.
+    stale: bool,
+    /// How many times the kept layer was built from all live rules.
+    pub(crate) rebuilds: u32,
+}
+
+impl Facts {
+    /// A kept layer to be built at the first solve call.
+    pub(crate) fn new() -> Facts {
+        Facts {
+            stale: true,
+            ..Facts::default()
+        }
+    }
+
+    pub(crate) fn is_stale(&self) -> bool {
+        self.stale
+    }
+
+    /// Forget everything: the next solve call rebuilds.
+    pub(crate) fn make_stale(&mut self) {
+        self.stale = true;
+    }
+
+    fn grow(&mut self, atoms: usize, rules: usize) {
+        if self.external.len() < atoms {
+            self.external.resize(atoms, false);
+            self.lists.head.resize_with(atoms, List::new);
+            self.lists.body.resize_with(2 * atoms, List::new);
+        }
+        self.marks.grow(atoms, rules);
+    }
+
+    fn prop<'a>(&'a mut self, rules: &'a [Rule]) -> Prop<'a, Lists> {
+        Prop {
+            rules,
+            occ: &self.lists,
+            open: &self.external,
+            kept: None,
+            m: &mut self.marks,
+        }
+    }
+
+    /// Builds the kept layer from `rules` (the retired ones skipped) and the externals
+    /// `external` (by atom).
+    pub(crate) fn rebuild(
+        &mut self,
+        atoms: usize,
+        rules: &[Rule],
+        retired: &[bool],
+        external: &[bool],
+    ) {
+        *self = Facts {
+            rebuilds: self.rebuilds + 1,
+            ..Facts::default()
+        };
+        self.grow(atoms, rules.len());
+        self.external[..external.len()].copy_from_slice(external);
+        for (r, retired) in retired.iter().enumerate() {
+            if *retired {
+                self.marks.alive[r] = false;
+            }
+        }
+        self.take(atoms, rules, retired);
+    }
+
+    /// Takes in the rules from `self.rules` on and the atoms below `atoms`.
+    fn take(&mut self, atoms: usize, rules: &[Rule], retired: &[bool]) {
+        let from = self.rules;
+        self.rules = rules.len();
+        let is_new = |r: usize| !retired.get(r).copied().unwrap_or(false);
+        // First the supports of all new rules, so that none of their head atoms is
+        // found false on the way (an atom found false before is another matter).
+        for (r, rule) in rules.iter().enumerate().skip(from) {
+            if !is_new(r) {
+                continue;
+            }
+            for &h in &rule.head {
+                let i = h.get() as usize;
+                if self.marks.truth[i] == Truth::False {
+                    // A rule for an atom found false.
+                    self.stale = true;
+                    return;
+                }
+                self.marks.supports[i] += 1;
+                self.lists.head[i].push(r as u32);
+            }
+        }
+        // Then each rule's body: a truth propagated before it is in the lists is
+        // applied by `add`, one propagated after reaches it through them.
+        for (r, rule) in rules.iter().enumerate().skip(from) {
+            if !is_new(r) {
+                continue;
+            }
+            if let Body::Normal(ls) = &rule.body {
+                for &l in ls {
+                    self.lists.body[lit_index(l)].push(r as u32);
+                }
+            }
+            let mut p = self.prop(rules);
+            p.add(r);
+            p.run();
+        }
+        let old_atoms = self.atoms;
+        self.atoms = atoms;
+        let mut p = self.prop(rules);
+        for i in old_atoms.max(1)..atoms {
+            if p.m.supports[i] == 0 && !p.open[i] {
+                p.set(Atom::new(i as u32), Truth::False);
+            }
+        }
+        p.run();
+    }
+
+    /// Takes in a grounding step: `rules` is the session's rule vector with the step's
+    /// rules at its end (its external declarations went to [`Facts::declare`]).
+    pub(crate) fn append(&mut self, atoms: usize, rules: &[Rule]) {
+        if self.stale {
+            return;
+        }
+        self.grow(atoms, rules.len());
+        self.take(atoms, rules, &[]);
+    }
+
+    /// `atom` is external (declared, or given a value).
+    pub(crate) fn declare(&mut self, atom: Atom) {
+        let i = atom.get() as usize;
+        if self.stale || self.external.get(i) == Some(&true) {
+            return;
+        }
+        self.grow(i + 1, 0);
+        if self.marks.truth[i] == Truth::False {
+            self.stale = true;
+        }
+        self.external[i] = true;
+    }
+
+    /// `atom` is no longer external (its definition is closed): false if it has no
+    /// rule.
+    pub(crate) fn close(&mut self, rules: &[Rule], atom: Atom) {
+        let i = atom.get() as usize;
+        if self.stale || i >= self.external.len() {
+            return;
+        }
+        self.external[i] = false;
+        let mut p = self.prop(rules);
+        if p.m.supports[i] == 0 {
+            p.set(atom, Truth::False);
+        }
+        p.run();
+    }
+
+    /// Whether releasing `atom` keeps the kept layer (it is not true there); the
+    /// release then goes through [`Facts::release`], [`Facts::retire`] and
+    /// [`Facts::changed`].
+    pub(crate) fn can_release(&self, atom: Atom) -> bool {
+        !self.stale && self.marks.truth.get(atom.get() as usize) != Some(&Truth::True)
+    }
+
+    /// `atom` is released: false for good, before anything else (so that no rule
+    /// makes it true on the way). Returns the rules that mention it in their head or
+    /// positive body, for the session to retire or change.
+    pub(crate) fn release(&mut self, rules: &[Rule], atom: Atom) -> Vec<u32> {
+        let i = atom.get() as usize;
+        if i >= self.external.len() {
+            // An atom the kept layer has not seen: it has no rules, and is not
+            // external, so it is false when it is taken in.
+            return Vec::new();
+        }
+        let mut rs: Vec<u32> = self.lists.head[i]
+            .iter()
+            .chain(&self.lists.body[lit_index(atom.pos())])
+            .copied()
+            .collect();
+        rs.sort_unstable();
+        rs.dedup();
+        self.external[i] = false;
+        let mut p = self.prop(rules);
+        p.set(atom, Truth::False);
+        p.run();
+        self.lists.head[i] = List::new();
+        self.lists.body[lit_index(atom.pos())] = List::new();
+        rs
+    }
+
+    /// Rule `r` of `rules` is gone (retired by a release).
+    pub(crate) fn retire(&mut self, rules: &[Rule], r: usize) {
+        let mut p = self.prop(rules);
+        p.retire(r);
+        p.run();
+    }
+
+    /// Rule `r` lost `atom` from its head (the release of `atom`).
+    pub(crate) fn changed(&mut self, rules: &[Rule], r: usize, atom: Atom) {
+        if self.marks.alive[r] {
+            self.marks.supports[atom.get() as usize] -= 1;
+        }
+        let mut p = self.prop(rules);
+        p.fire(r);
+        p.run();
+    }
+
+    /// The solver's program for `live` (its rules those taken in, retired ones marked
+    /// in `retired`) with the external values `values` (sorted by atom) and `rules_of`
+    /// (the number of live rules of each atom): the live program with the values'
+    /// rules after fact propagation, as [`crate::simplify::propagate`] makes it.
+    pub(crate) fn program(
+        &self,
+        live: &GroundProgram,
+        retired: &[bool],
+        values: &[External],
+        rules_of: &[u32],
+    ) -> GroundProgram {
+        debug_assert!(!self.stale && self.rules == live.rules.len());
+        let n = self.external.len();
+        let mut m = self.marks.clone();
+        let mut open = vec![false; n];
+        let mut out = without_rules(live);
+        // An external is defined by its rules (if any) plus the rule of its value:
+        // `True` a fact, `Free` a choice, `False` nothing.
+        let mut extra = Vec::new();
+        for &External { atom: a, value: v } in values {
+            match v {
+                ExternalValue::True => extra.push(Rule::fact(a)),
+                ExternalValue::Free if rules_of[a.get() as usize] == 0 => {
+                    open[a.get() as usize] = true;
+                    out.externals.push(External { atom: a, value: v });
+                }
+                ExternalValue::Free => extra.push(Rule::choice(vec![a], Vec::new())),
+                ExternalValue::False | ExternalValue::Release => {}
+            }
+        }
+        let mut p = Prop {
+            rules: &live.rules,
+            occ: &self.lists,
+            open: &open,
+            kept: None,
+            m: &mut m,
+        };
+        for rule in &extra {
+            let h = rule.head[0];
+            p.m.supports[h.get() as usize] += 1;
+            if rule.is_fact() {
+                p.set(h, Truth::True);
+            }
+        }
+        for i in 1..n {
+            if p.m.supports[i] == 0 && !p.open[i] {
+                p.set(Atom::new(i as u32), Truth::False);
+            }
+        }
+        p.run();
+        out.rules = live
+            .rules
+            .iter()
+            .enumerate()
+            .filter(|&(r, _)| !retired.get(r).copied().unwrap_or(false))
+            .filter_map(|(r, rule)| simplified(rule, r, rule.is_fact(), &m))
+            .collect();
+        // The values' rules: facts stay, a choice loses a true atom.
+        for rule in extra {
+            if rule.is_fact() || m.truth[rule.head[0].get() as usize] != Truth::True {
+                out.rules.push(rule);
+            }
+        }
+        out
+    }
+}
