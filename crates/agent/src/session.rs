@@ -24,10 +24,11 @@
 //! program of that step). So by default ([`Config::background_start`]) the first step
 //! of a session is decided by the one-shot reasoner while a second thread makes the
 //! session and grounds that step in it ([`Session::ground`]: everything but the
-//! solve call, whose solver is built afresh at every call anyway); the next call
-//! joins the thread and goes on with the session. The decision of that step is the
-//! one-shot reasoner's (where several answer sets are optimal, the two reasoners may
-//! break the tie differently; each is deterministic).
+//! solve call, whose solver is built afresh at every call anyway, and the engine's
+//! fact propagation, `Control::prepare_solve`); the next call joins the thread and
+//! goes on with the session. The decision of that step is the one-shot reasoner's
+//! (where several answer sets are optimal, the two reasoners may break the tie
+//! differently; each is deterministic).
 //!
 //! When the mind cannot be split (a domain whose laws the split does not handle), the
 //! agent reasons one-shot at every step ([`crate::reason::decide`]).
@@ -160,6 +161,9 @@ impl Reasoner {
                 self.starting = Some(std::thread::spawn(move || {
                     let mut session = Session::new(&split, max_len, max_name, growing);
                     session.ground(&exogenous, &past, k)?;
+                    // The engine's kept fact propagation, which the next step's solve
+                    // call would otherwise build first.
+                    session.ctl.prepare_solve();
                     Ok(session)
                 }));
                 return reason::decide(knowledge, history, k, max_len);

@@ -424,26 +424,38 @@ impl Cumulative {
         externals
     }
 
-    /// A plain solver for the live program with the externals' current values.
+    /// A plain solver for the live program with the externals' current values: built
+    /// from the live program with the rules of the values, after fact propagation (see
+    /// the `simplify` and `facts` modules: rules over atoms that ended up without
+    /// rules, literals of atoms that became facts).
     pub(crate) fn solver(&mut self, config: &aspire_solve::SolveConfig) -> Result<Solver, Error> {
         let start = std::time::Instant::now();
-        let program = self.solver_program();
-        let result = Solver::new(&program, config);
+        let lent = self.lend();
+        let result = Solver::new(&lent.program, config);
+        lent.give_back(&mut self.live);
         self.build_time = start.elapsed();
         result.map_err(|e| Error::Solve(e.to_string()))
     }
 
-    /// The program a plain solver is built from: the live program with the rules of
-    /// the externals' values, after fact propagation (see the `simplify` and `facts`
-    /// modules: rules over atoms that ended up without rules, literals of atoms that
-    /// became facts).
-    fn solver_program(&mut self) -> GroundProgram {
+    /// The program a plain solver is built from, its unchanged parts lent by `live`.
+    fn lend(&mut self) -> crate::facts::Lent {
+        self.prepare();
+        let values = self.sorted_values();
+        let facts = self.facts.as_ref().expect("prepared");
+        facts.lend(&mut self.live, &self.retired, &values, &self.rules_of)
+    }
+
+    /// Brings the plain solver's fact propagation up to date (built, or rebuilt when
+    /// stale), so that the next solve call only adds the values.
+    pub(crate) fn prepare(&mut self) {
+        if self.growing {
+            return;
+        }
         // Retired rules are dropped once they are half of the rules (the propagation
         // is rebuilt then).
         if self.retired_count > 1024 && 2 * self.retired_count > self.live.rules.len() {
             self.compact();
         }
-        let values = self.sorted_values();
         let facts = self.facts.get_or_insert_with(Facts::new);
         if facts.is_stale() {
             let mut external = vec![false; self.rules_of.len()];
@@ -457,7 +469,6 @@ impl Cumulative {
                 &external,
             );
         }
-        facts.program(&self.live, &self.retired, &values, &self.rules_of)
     }
 
     /// The number of live rules (for statistics).
@@ -520,6 +531,17 @@ impl Control {
     /// symbol is not a ground atom of the program.
     pub fn release_external(&mut self, atom: aspire_program::Symbol) -> Result<bool, Error> {
         self.assign_external(atom, ExternalValue::Release)
+    }
+
+    /// Does, in cumulative mode with plain solvers, the part of the next solve call's
+    /// work that later grounding steps and value changes do not undo: the fact
+    /// propagation kept from call to call (see the `cumulative` module). A caller
+    /// with time to spare (a thread preparing a session) calls it after grounding;
+    /// elsewhere it does nothing.
+    pub fn prepare_solve(&mut self) {
+        if let Some(c) = &mut self.cumulative {
+            c.prepare();
+        }
     }
 
     /// How long the solver construction of the last cumulative solve call took (zero
@@ -619,6 +641,17 @@ mod tests {
         p.rules.sort_by_cached_key(|r| format!("{r:?}"));
         p.rules.dedup();
         p
+    }
+
+    /// The program a plain solver would be built from, copied; the live program must
+    /// be the same after the loan.
+    fn solver_program(c: &mut Cumulative) -> GroundProgram {
+        let before = c.live.clone();
+        let lent = c.lend();
+        let program = lent.program.clone();
+        lent.give_back(&mut c.live);
+        assert_eq!(c.live, before, "the loan changed the live program");
+        program
     }
 
     /// A small deterministic generator (SplitMix64).
@@ -735,7 +768,7 @@ mod tests {
                     c.assign(a, v);
                 }
                 if rng.below(3) > 0 {
-                    let got = normalised(c.solver_program());
+                    let got = normalised(solver_program(&mut c));
                     let want = normalised(from_scratch(&c));
                     assert_eq!(
                         got,
@@ -776,13 +809,16 @@ mod tests {
         });
         c.append(&p);
         // The first solver program builds the kept propagation.
-        assert_eq!(normalised(c.solver_program()), normalised(from_scratch(&c)));
+        assert_eq!(
+            normalised(solver_program(&mut c)),
+            normalised(from_scratch(&c))
+        );
         c.release(atom(2));
         assert_eq!(c.live_rules(), 2);
         assert_eq!(c.live.rules.len(), 3, "retired in place");
         assert_eq!(c.retired, [true, false, false]);
         // `3 :- not 2.` is the fact `3.`; `3 :- 1.` has a body without rules.
-        let q = c.solver_program();
+        let q = solver_program(&mut c);
         assert_eq!(normalised(q.clone()), normalised(from_scratch(&c)));
         assert_eq!(q.rules, vec![Rule::fact(atom(3))]);
         assert_eq!(c.facts.as_ref().map(|f| f.rebuilds), Some(1));

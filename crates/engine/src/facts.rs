@@ -31,8 +31,8 @@
 //! atom); the session's released rules stay in place as *retired* rules (the session
 //! compacts its rule vector now and then and rebuilds the kept layer then).
 
-use crate::simplify::{Marks, Occurrences, Prop, Truth, lit_index, simplified, without_rules};
-use aspire_program::{Atom, Body, External, ExternalValue, GroundProgram, Rule};
+use crate::simplify::{Marks, Occurrences, Prop, Simplified, Truth, lit_index, simplified};
+use aspire_program::{Atom, Body, External, ExternalValue, GroundProgram, HeadKind, Rule};
 use smallvec::SmallVec;
 
 type List = SmallVec<[u32; 4]>;
@@ -270,19 +270,30 @@ impl Facts {
     /// The solver's program for `live` (its rules those taken in, retired ones marked
     /// in `retired`) with the external values `values` (sorted by atom) and `rules_of`
     /// (the number of live rules of each atom): the live program with the values'
-    /// rules after fact propagation, as [`crate::simplify::propagate`] makes it.
-    pub(crate) fn program(
+    /// rules after fact propagation, as [`crate::simplify::propagate`] makes it. The
+    /// rules it leaves as they are, the minimize statements and the directives are
+    /// moved out of `live` (not copied) until [`Lent::give_back`].
+    pub(crate) fn lend(
         &self,
-        live: &GroundProgram,
+        live: &mut GroundProgram,
         retired: &[bool],
         values: &[External],
         rules_of: &[u32],
-    ) -> GroundProgram {
+    ) -> Lent {
         debug_assert!(!self.stale && self.rules == live.rules.len());
         let n = self.external.len();
         let mut m = self.marks.clone();
         let mut open = vec![false; n];
-        let mut out = without_rules(live);
+        let mut out = GroundProgram {
+            atom_count: live.atom_count,
+            minimizes: std::mem::take(&mut live.minimizes),
+            projections: live.projections.take(),
+            assumptions: std::mem::take(&mut live.assumptions),
+            heuristics: std::mem::take(&mut live.heuristics),
+            edges: std::mem::take(&mut live.edges),
+            cr_minimizes: std::mem::take(&mut live.cr_minimizes),
+            ..GroundProgram::default()
+        };
         // An external is defined by its rules (if any) plus the rule of its value:
         // `True` a fact, `Free` a choice, `False` nothing.
         let mut extra = Vec::new();
@@ -317,19 +328,61 @@ impl Facts {
             }
         }
         p.run();
-        out.rules = live
-            .rules
-            .iter()
-            .enumerate()
-            .filter(|&(r, _)| !retired.get(r).copied().unwrap_or(false))
-            .filter_map(|(r, rule)| simplified(rule, r, rule.is_fact(), &m))
-            .collect();
+        let mut moved = Vec::new();
+        for (r, rule) in live.rules.iter_mut().enumerate() {
+            if retired.get(r).copied().unwrap_or(false) {
+                continue;
+            }
+            match simplified(rule, r, rule.is_fact(), &m) {
+                Simplified::Same => {
+                    moved.push((r as u32, out.rules.len() as u32));
+                    out.rules.push(std::mem::replace(rule, placeholder()));
+                }
+                Simplified::New(new) => out.rules.push(new),
+                Simplified::Gone => {}
+            }
+        }
         // The values' rules: facts stay, a choice loses a true atom.
         for rule in extra {
             if rule.is_fact() || m.truth[rule.head[0].get() as usize] != Truth::True {
                 out.rules.push(rule);
             }
         }
-        out
+        Lent {
+            program: out,
+            moved,
+        }
+    }
+}
+
+/// A rule that takes no memory, in the place of a lent one.
+fn placeholder() -> Rule {
+    Rule {
+        kind: HeadKind::Choice,
+        head: Vec::new(),
+        body: Body::Normal(Vec::new()),
+    }
+}
+
+/// A solver's program with parts moved out of the live program ([`Facts::lend`]).
+pub(crate) struct Lent {
+    pub(crate) program: GroundProgram,
+    /// `(live index, program index)` of each rule moved out of the live program.
+    moved: Vec<(u32, u32)>,
+}
+
+impl Lent {
+    /// Moves the lent parts back into `live`.
+    pub(crate) fn give_back(mut self, live: &mut GroundProgram) {
+        for (r, o) in self.moved {
+            live.rules[r as usize] =
+                std::mem::replace(&mut self.program.rules[o as usize], placeholder());
+        }
+        live.minimizes = self.program.minimizes;
+        live.projections = self.program.projections;
+        live.assumptions = self.program.assumptions;
+        live.heuristics = self.program.heuristics;
+        live.edges = self.program.edges;
+        live.cr_minimizes = self.program.cr_minimizes;
     }
 }

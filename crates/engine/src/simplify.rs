@@ -333,43 +333,63 @@ pub(crate) fn without_rules(p: &GroundProgram) -> GroundProgram {
     }
 }
 
-/// Rule `rule` (number `r` of the propagation `m`) as propagation leaves it, if it
-/// stays: kept rules as they are, derived ones as facts, true literals out of bodies
-/// and true atoms out of choice heads.
-pub(crate) fn simplified(rule: &Rule, r: usize, kept: bool, m: &Marks) -> Option<Rule> {
+/// What propagation makes of a rule.
+pub(crate) enum Simplified {
+    /// The rule stays as it is.
+    Same,
+    /// The rule is replaced.
+    New(Rule),
+    /// The rule is dropped.
+    Gone,
+}
+
+/// What propagation `m` makes of `rule` (number `r`): kept rules stay as they are,
+/// derived ones become facts, dead ones go, the others lose their true literals and
+/// their choice heads' true atoms.
+pub(crate) fn simplified(rule: &Rule, r: usize, kept: bool, m: &Marks) -> Simplified {
     if kept {
-        return Some(rule.clone());
+        return Simplified::Same;
     }
     if m.derived[r] {
         // Its head became true through it: a fact in its place.
-        return Some(Rule::fact(rule.head[0]));
+        return Simplified::New(Rule::fact(rule.head[0]));
     }
     if !m.alive[r] {
-        return None;
+        return Simplified::Gone;
     }
-    let head: Vec<Atom> = match rule.kind {
-        // A live disjunctive rule has no true head atom.
-        HeadKind::Disjunctive => rule.head.clone(),
-        HeadKind::Choice => rule
+    let decided = |a: Atom| m.truth[a.get() as usize] != Truth::Open;
+    // A live disjunctive rule has no true head atom.
+    let head_changes = rule.kind == HeadKind::Choice
+        && rule
             .head
+            .iter()
+            .any(|&h| m.truth[h.get() as usize] == Truth::True);
+    let body_changes = match &rule.body {
+        Body::Normal(ls) => ls.iter().any(|l| decided(l.atom())),
+        Body::Weight { .. } => false,
+    };
+    if !head_changes && !body_changes {
+        return Simplified::Same;
+    }
+    let head: Vec<Atom> = if head_changes {
+        rule.head
             .iter()
             .copied()
             .filter(|&h| m.truth[h.get() as usize] != Truth::True)
-            .collect(),
+            .collect()
+    } else {
+        rule.head.clone()
     };
     if rule.kind == HeadKind::Choice && head.is_empty() {
-        return None;
+        return Simplified::Gone;
     }
     let body = match &rule.body {
-        Body::Normal(ls) => Body::Normal(
-            ls.iter()
-                .copied()
-                .filter(|l| m.truth[l.atom().get() as usize] == Truth::Open)
-                .collect(),
-        ),
+        Body::Normal(ls) if body_changes => {
+            Body::Normal(ls.iter().copied().filter(|l| !decided(l.atom())).collect())
+        }
         b => b.clone(),
     };
-    Some(Rule {
+    Simplified::New(Rule {
         kind: rule.kind,
         head,
         body,
@@ -446,7 +466,11 @@ pub(crate) fn propagate(p: &GroundProgram) -> Cow<'_, GroundProgram> {
         .rules
         .iter()
         .enumerate()
-        .filter_map(|(r, rule)| simplified(rule, r, kept[r], &m))
+        .filter_map(|(r, rule)| match simplified(rule, r, kept[r], &m) {
+            Simplified::Same => Some(rule.clone()),
+            Simplified::New(new) => Some(new),
+            Simplified::Gone => None,
+        })
         .collect();
     Cow::Owned(out)
 }
