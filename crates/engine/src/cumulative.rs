@@ -572,6 +572,7 @@ impl Control {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::simplify::tests::{Rng, random_program};
     use aspire_program::Body;
 
     /// Whether the body of `r` is a plain conjunction.
@@ -583,9 +584,8 @@ mod tests {
         Atom::new(i)
     }
 
-    #[test]
-    fn release_prunes_rules_that_need_the_atom() {
-        let mut c = Cumulative::default();
+    /// `1 :- 2.  3 :- not 2.  2 ; 3 :- 1.` with `#external 2. [true]`.
+    fn guarded() -> GroundProgram {
         let mut p = GroundProgram::new();
         p.atom_count = 3;
         p.rules.push(Rule::normal(atom(1), vec![atom(2).pos()]));
@@ -598,7 +598,13 @@ mod tests {
             atom: atom(2),
             value: ExternalValue::True,
         });
-        c.append(&p);
+        p
+    }
+
+    #[test]
+    fn release_prunes_rules_that_need_the_atom() {
+        let mut c = Cumulative::default();
+        c.append(&guarded());
         assert_eq!(c.live_rules(), 3);
         c.release(atom(2));
         // `1 :- 2.` is gone, `3 :- not 2.` stays, `2 ; 3 :- 1.` is `3 :- 1.`.
@@ -654,80 +660,12 @@ mod tests {
         program
     }
 
-    /// A small deterministic generator (SplitMix64).
-    struct Rng(u64);
-    impl Rng {
-        fn below(&mut self, n: u64) -> u64 {
-            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = self.0;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            (z ^ (z >> 31)) % n
-        }
-    }
-
-    /// A random grounding step over atoms `1..=n`: rules of every kind, external
-    /// declarations of every value, releases.
+    /// A random grounding step over atoms `1..=n` (`simplify`'s random programs:
+    /// rules of every kind, externals of every value) with some releases.
     fn random_step(rng: &mut Rng, n: u32) -> GroundProgram {
-        let mut p = GroundProgram::new();
-        p.atom_count = n;
-        let pick = |rng: &mut Rng| atom(1 + rng.below(n as u64) as u32);
-        let body = |rng: &mut Rng| -> Vec<aspire_program::AtomLit> {
-            (0..rng.below(3))
-                .map(|_| {
-                    let a = pick(rng);
-                    if rng.below(3) == 0 { a.neg() } else { a.pos() }
-                })
-                .collect()
-        };
-        for _ in 0..1 + rng.below(6) {
-            match rng.below(14) {
-                0..=1 => p.add_fact(pick(rng)),
-                2..=6 => {
-                    let (h, b) = (pick(rng), body(rng));
-                    p.add_normal(h, b);
-                }
-                7 => {
-                    let (h, b) = (vec![pick(rng), pick(rng)], body(rng));
-                    p.add_choice(h, b);
-                }
-                8 => {
-                    let (h, b) = (vec![pick(rng), pick(rng)], body(rng));
-                    p.add_rule(Rule::disjunctive(h, b));
-                }
-                9 => {
-                    let b = body(rng);
-                    if !b.is_empty() {
-                        p.add_constraint(b);
-                    }
-                }
-                10 => {
-                    let lits = body(rng)
-                        .into_iter()
-                        .map(|lit| aspire_program::WeightedLit {
-                            lit,
-                            weight: 1 + rng.below(2) as i64,
-                        })
-                        .collect();
-                    p.add_rule(Rule {
-                        kind: HeadKind::Disjunctive,
-                        head: vec![pick(rng)],
-                        body: Body::Weight {
-                            bound: rng.below(3) as i64,
-                            lits,
-                        },
-                    });
-                }
-                _ => {
-                    let value = [
-                        ExternalValue::True,
-                        ExternalValue::False,
-                        ExternalValue::Free,
-                        ExternalValue::Release,
-                    ][rng.below(4) as usize];
-                    p.add_external(pick(rng), value);
-                }
-            }
+        let mut p = random_program(rng, n);
+        for _ in 0..rng.below(2) {
+            p.add_external(atom(1 + rng.below(n as u64) as u32), ExternalValue::Release);
         }
         p
     }
@@ -735,8 +673,11 @@ mod tests {
     #[test]
     fn the_kept_propagation_equals_one_from_scratch() {
         let mut rng = Rng(11);
-        let (mut rebuilds, mut solves) = ([0, 0], 0);
+        // Per kind of session (closed, open): solve calls after the first, rebuilds
+        // after the first.
+        let (mut later, mut extra) = ([0u32; 2], [0u32; 2]);
         for session in 0..3000 {
+            let mut solves = 0;
             let mut c = Cumulative::default();
             let mut log: Vec<String> = Vec::new();
             let mut n = 2 + rng.below(4) as u32;
@@ -781,33 +722,24 @@ mod tests {
                     solves += 1;
                 }
             }
-            let r = c.facts.as_ref().map_or(0, |f| f.rebuilds);
-            rebuilds[usize::from(open)] += r;
+            if solves > 0 {
+                let rebuilds = c.facts.as_ref().map_or(0, |f| f.rebuilds);
+                later[usize::from(open)] += solves - 1;
+                extra[usize::from(open)] += rebuilds - 1;
+            }
         }
-        println!("rebuilds (closed, open sessions): {rebuilds:?} in {solves} solve calls");
+        println!("(closed, open) sessions: {extra:?} rebuilds in {later:?} later solve calls");
         // Where every atom is external, only a release of a true atom rebuilds.
         assert!(
-            rebuilds[1] < solves / 4,
-            "{rebuilds:?} rebuilds in {solves} solve calls"
+            2 * extra[1] < later[1],
+            "{extra:?} rebuilds in {later:?} later solve calls"
         );
     }
 
     #[test]
     fn a_release_retires_rules_in_place_when_propagation_follows() {
         let mut c = Cumulative::default();
-        let mut p = GroundProgram::new();
-        p.atom_count = 3;
-        p.rules.push(Rule::normal(atom(1), vec![atom(2).pos()]));
-        p.rules.push(Rule::normal(atom(3), vec![atom(2).neg()]));
-        p.rules.push(Rule::disjunctive(
-            vec![atom(2), atom(3)],
-            vec![atom(1).pos()],
-        ));
-        p.externals.push(External {
-            atom: atom(2),
-            value: ExternalValue::True,
-        });
-        c.append(&p);
+        c.append(&guarded());
         // The first solver program builds the kept propagation.
         assert_eq!(
             normalised(solver_program(&mut c)),

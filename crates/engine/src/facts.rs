@@ -12,15 +12,17 @@
 //! - the kept layer: facts and what definite rules derive from them are true; an atom
 //!   that is not external and has no live rule is false (a released atom too); the
 //!   rules these truths defeat are dead. It follows each grounding step (new rules are
-//!   matched against the truths known, new atoms without rules are false) and each
-//!   release (the released atom's rules are retired, the atom is false), all of which
-//!   only add truths;
-//! - per solve call ([`Facts::program`]): the external values on top of a copy of the
+//!   matched against the truths known, new atoms without rules are false), each
+//!   release (the atom is false, its rules are retired) and each closed definition
+//!   (the atom is no longer external), all of which only add truths;
+//! - per solve call ([`Facts::lend`]): the external values on top of a copy of the
 //!   kept layer (`True` a fact, `Free` without rules open, `Free` with rules a choice,
 //!   `False` and no rules false), propagated to a fixpoint; the output is the program
 //!   [`crate::simplify::propagate`] makes of the live program with the values' rules,
-//!   rule for rule (the propagation's fixpoint does not depend on the order in which
-//!   truths are found; a test compares the two).
+//!   as a set of rules (the fixpoint does not depend on the order in which truths are
+//!   found, but which rule of an atom made it true, and so where its fact stands,
+//!   may; a test compares the two). The rules it leaves as they are are moved out of
+//!   the live program for the solver's build and moved back after ([`Lent`]).
 //!
 //! What would take a truth back (a rule for an atom the kept layer made false, an
 //! external declared over such an atom, the release of a true atom) makes the kept

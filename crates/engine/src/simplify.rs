@@ -476,7 +476,7 @@ pub(crate) fn propagate(p: &GroundProgram) -> Cow<'_, GroundProgram> {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use aspire_program::{ExternalValue, WeightedLit};
     use aspire_solve::{SolveConfig, Solver};
@@ -498,7 +498,7 @@ mod tests {
     }
 
     /// A small deterministic generator (SplitMix64).
-    struct Rng(u64);
+    pub(crate) struct Rng(pub(crate) u64);
     impl Rng {
         fn next(&mut self) -> u64 {
             self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
@@ -507,14 +507,14 @@ mod tests {
             z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
             z ^ (z >> 31)
         }
-        fn below(&mut self, n: u64) -> u64 {
+        pub(crate) fn below(&mut self, n: u64) -> u64 {
             self.next() % n
         }
     }
 
     /// A random program over `n` atoms: facts, normal, choice, disjunctive and weight
     /// rules, constraints, and externals of every value.
-    fn random_program(rng: &mut Rng, n: u32) -> GroundProgram {
+    pub(crate) fn random_program(rng: &mut Rng, n: u32) -> GroundProgram {
         let mut p = GroundProgram::new();
         let atoms: Vec<Atom> = (0..n).map(|_| p.new_atom()).collect();
         let pick = |rng: &mut Rng| atoms[rng.below(n as u64) as usize];
