@@ -61,9 +61,9 @@ pub(crate) struct Facts {
     lists: Lists,
     /// Atoms declared external and not released (never false for want of rules here).
     external: Vec<bool>,
+    /// What is known; its rule marks cover the rules taken in so far (a prefix of the
+    /// session's rule vector).
     marks: Marks,
-    /// The rules taken in so far (a prefix of the session's rule vector).
-    rules: usize,
     /// The atoms taken in so far (below it, an atom that is not external and has no
     /// rule is false).
     atoms: usize,
@@ -130,13 +130,12 @@ impl Facts {
                 self.marks.alive[r] = false;
             }
         }
-        self.take(atoms, rules, retired);
+        self.take(0, atoms, rules, retired);
     }
 
-    /// Takes in the rules from `self.rules` on and the atoms below `atoms`.
-    fn take(&mut self, atoms: usize, rules: &[Rule], retired: &[bool]) {
-        let from = self.rules;
-        self.rules = rules.len();
+    /// Takes in the rules from `from` on and the atoms below `atoms` (the marks are
+    /// grown already).
+    fn take(&mut self, from: usize, atoms: usize, rules: &[Rule], retired: &[bool]) {
         let is_new = |r: usize| !retired.get(r).copied().unwrap_or(false);
         // First the supports of all new rules, so that none of their head atoms is
         // found false on the way (an atom found false before is another matter).
@@ -187,8 +186,9 @@ impl Facts {
         if self.stale {
             return;
         }
+        let from = self.marks.alive.len();
         self.grow(atoms, rules.len());
-        self.take(atoms, rules, &[]);
+        self.take(from, atoms, rules, &[]);
     }
 
     /// `atom` is external (declared, or given a value).
@@ -282,7 +282,7 @@ impl Facts {
         values: &[External],
         rules_of: &[u32],
     ) -> Lent {
-        debug_assert!(!self.stale && self.rules == live.rules.len());
+        debug_assert!(!self.stale && self.marks.alive.len() == live.rules.len());
         let n = self.external.len();
         let mut m = self.marks.clone();
         let mut open = vec![false; n];
