@@ -32,7 +32,8 @@
 //!   externals' values follows each step and release, and each call propagates only
 //!   its values on a copy. A release then *retires* the released atom's rules in
 //!   place (found through the propagation's occurrence lists, not by a scan), and
-//!   the retired rules leave `live` when they are half of it.
+//!   the retired rules leave `live` when they are more than half of it (and more than
+//!   1,024).
 //! - *growing* ([`Control::set_growing_solver`]): one solver for the session
 //!   (`aspire_solve`'s `growing` module). Every external atom may receive rules in
 //!   later steps; its support clause and the unfounded-set check carry an activation
@@ -451,8 +452,8 @@ impl Cumulative {
         if self.growing {
             return;
         }
-        // Retired rules are dropped once they are half of the rules (the propagation
-        // is rebuilt then).
+        // Retired rules are dropped once they are more than half of the rules (the
+        // propagation is rebuilt then).
         if self.retired_count > 1024 && 2 * self.retired_count > self.live.rules.len() {
             self.compact();
         }

@@ -172,11 +172,7 @@ impl Facts {
         let old_atoms = self.atoms;
         self.atoms = atoms;
         let mut p = self.prop(rules);
-        for i in old_atoms.max(1)..atoms {
-            if p.m.supports[i] == 0 && !p.open[i] {
-                p.set(Atom::new(i as u32), Truth::False);
-            }
-        }
+        p.unsupported_false(old_atoms.max(1)..atoms);
         p.run();
     }
 
@@ -324,11 +320,7 @@ impl Facts {
                 p.set(h, Truth::True);
             }
         }
-        for i in 1..n {
-            if p.m.supports[i] == 0 && !p.open[i] {
-                p.set(Atom::new(i as u32), Truth::False);
-            }
-        }
+        p.unsupported_false(1..n);
         p.run();
         let mut moved = Vec::new();
         for (r, rule) in live.rules.iter_mut().enumerate() {

@@ -188,6 +188,15 @@ impl<O: Occurrences> Prop<'_, O> {
         }
     }
 
+    /// Makes false the atoms of `atoms` that have no live rule and are not open.
+    pub(crate) fn unsupported_false(&mut self, atoms: std::ops::Range<usize>) {
+        for i in atoms {
+            if self.m.supports[i] == 0 && !self.open[i] {
+                self.set(Atom::new(i as u32), Truth::False);
+            }
+        }
+    }
+
     /// Rule `r`, alive and with no body literal left open: a normal rule makes its
     /// head true (weight bodies are left to the solver).
     pub(crate) fn fire(&mut self, r: usize) {
@@ -453,11 +462,7 @@ pub(crate) fn propagate(p: &GroundProgram) -> Cow<'_, GroundProgram> {
             st.set(rule.head[0], Truth::True);
         }
     }
-    for i in 1..n {
-        if st.m.supports[i] == 0 && !st.open[i] {
-            st.set(Atom::new(i as u32), Truth::False);
-        }
-    }
+    st.unsupported_false(1..n);
     st.run();
 
     let mut out = without_rules(p);
