@@ -2,14 +2,17 @@
 //!
 //! `cargo run --release -p aspire-agent --example latency [--one-shot|--growing]
 //! [--spare=N] [--steps] [R B max_len]...` prints, per run, the number of reasoning
-//! steps and the median / slowest step (grounding + solving of the step's reasoning
-//! call), and whether the goal was reached. The reasoner is the default one
+//! steps and the median / slowest step (the step's reasoning call: waiting for work
+//! begun in the background, grounding, solving; `StepStats::latency`), and whether the
+//! goal was reached. The reasoner is the default one
 //! (`session::Config::default()`: incremental, two spare activity names);
 //! `--one-shot` grounds the whole program at every step instead (`--incremental`
 //! overrides it); `--growing` keeps
 //! one growing solver per incremental session; `--spare=N` gives an incremental
 //! session N activity names beyond those it needs (`session::Config::spare_names`);
-//! `--steps` prints every step's times and program size.
+//! `--no-ahead` grounds each step's new time step in its own call
+//! (`session::Config::ground_ahead` off); `--steps` prints every step's times and
+//! program size.
 use aspire_agent::corridor::Corridor;
 
 // The same allocator as the `aspire` binary.
@@ -22,7 +25,7 @@ fn report(name: &str, t: &aspire_agent::Trace) {
         .steps
         .iter()
         .filter_map(|s| s.stats.as_ref())
-        .map(|s| s.ground + s.solve)
+        .map(|s| s.latency())
         .collect();
     let grounds: Vec<Duration> = t
         .steps
@@ -33,7 +36,9 @@ fn report(name: &str, t: &aspire_agent::Trace) {
     if std::env::args().any(|a| a == "--steps") {
         for s in t.steps.iter().filter_map(|s| s.stats.as_ref()) {
             println!(
-                "  ground {:7.2} ms  solve {:7.2} ms  atoms {:6}  rules {:7}",
+                "  ahead {:7.2} ms  wait {:7.2} ms  ground {:7.2} ms  solve {:7.2} ms  atoms {:6}  rules {:7}",
+                s.ahead.as_secs_f64() * 1e3,
+                s.wait.as_secs_f64() * 1e3,
                 s.ground.as_secs_f64() * 1e3,
                 s.solve.as_secs_f64() * 1e3,
                 s.atoms,
@@ -46,14 +51,21 @@ fn report(name: &str, t: &aspire_agent::Trace) {
     let median = steps.get(steps.len() / 2).copied().unwrap_or_default();
     let max = steps.last().copied().unwrap_or_default();
     let gsum: f64 = grounds.iter().map(|&d| ms(d)).sum();
-    let ssum: f64 = steps.iter().map(|&d| ms(d)).sum::<f64>() - gsum;
+    let wsum: f64 = t
+        .steps
+        .iter()
+        .filter_map(|s| s.stats.as_ref())
+        .map(|s| ms(s.wait))
+        .sum();
+    let ssum: f64 = steps.iter().map(|&d| ms(d)).sum::<f64>() - gsum - wsum;
     println!(
-        "{name:<40} steps {:>3}  median {:>8.2} ms  max {:>8.2} ms  (ground {:.0} ms, solve {:.0} ms in all)  goal {}",
+        "{name:<40} steps {:>3}  median {:>8.2} ms  max {:>8.2} ms  (ground {:.0} ms, solve {:.0} ms, wait {:.0} ms in all)  goal {}",
         steps.len(),
         ms(median),
         ms(max),
         gsum,
         ssum,
+        wsum,
         if t.goal_reached {
             "reached"
         } else {
@@ -72,6 +84,9 @@ fn main() {
         config.incremental = true;
     }
     config.growing_solver = flag("--growing");
+    if flag("--no-ahead") {
+        config.ground_ahead = false;
+    }
     if let Some(n) =
         std::env::args().find_map(|a| a.strip_prefix("--spare=").and_then(|n| n.parse().ok()))
     {

@@ -3,8 +3,9 @@
 //!
 //! The mind (AL translation of domain + TI + goal, then `domain/aia.lp`) is one flat
 //! program in which time is the last argument of `holds/2`, `occurs/2`,
-//! `impossible/2`, `defeated_default/2` (and their classical negations) and the
-//! argument of `step/1`. Its statements are placed in three parts:
+//! `impossible/2`, `defeated_default/2` (and their classical negations), of the
+//! history's `obs/3`, `hpd/3`, `attempt/2`, and the argument of `step/1`. Its
+//! statements are placed in four parts:
 //!
 //! - `base`: the statements without time (sorts, statics, `#show`, …);
 //! - `step(aspire_t)`: every statement whose time terms are `V + c` for one variable
@@ -17,7 +18,10 @@
 //!   true for the step and released afterwards, so the rules of earlier steps drop out
 //!   (cumulative mode of the engine, see `aspire_engine`'s `cumulative` module). The
 //!   names of CR-rules get the step as an extra argument, so that an application at
-//!   step k and one at step k+1 are different atoms with one cost each.
+//!   step k and one at step k+1 are different atoms with one cost each;
+//! - `past(aspire_i)`: the AIA rules `h :- current_step(V), I < V, B.` in which `V`
+//!   occurs nowhere else, unguarded with `I = aspire_i` (their instances at step k are
+//!   those of step k-1 and the ones for `I = k-1`), grounded once for each past step.
 //!
 //! # Why the externals
 //! The grounder follows clingo's multi-shot semantics: a rule of an earlier call is
@@ -59,6 +63,10 @@
 //!   the earlier guards, a ground program equivalent to one-shot grounding of the mind
 //!   with `step(0..H)`, `current_step(k)`, `explaining(k)` (over-approximated only by
 //!   atoms without rules, which are false).
+//! - A time step's rules read the history only at their own times, so `step(t)` for a
+//!   `t` past every recorded step grounds the same whichever later history is added
+//!   after it (the agent grounds the next horizon's time step ahead,
+//!   `session::Config::ground_ahead`).
 //! - [`split`] refuses (returns `Err`) any statement it cannot place soundly: two time
 //!   variables, time inside an aggregate, a head earlier than its body, a non-AIA
 //!   statement that uses an atom the AIA rules define but that is not declared. The
@@ -169,6 +177,13 @@ pub fn split(mind: &Program, aia_start: usize, symbols: &SymbolTable) -> Result<
         ("impossible", 2, false),
         ("defeated_default", 2, false),
         ("step", 1, false),
+        // The history: a time step's rules may read it only at their own times (a
+        // statement reading it at another time has two time variables, and the split
+        // refuses it), so a time step beyond the last recorded one is grounded the same
+        // before the history of later steps is added (`session::Config::ground_ahead`).
+        ("obs", 3, false),
+        ("hpd", 3, false),
+        ("attempt", 2, false),
     ]
     .iter()
     .map(|&(n, a, neg)| ((id(s, n), a, neg), a - 1))

@@ -42,6 +42,13 @@ pub struct Decision {
 /// Per-step measurements (`--stats`).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct StepStats {
+    /// Time the call waited for work begun in the background before it (the session's
+    /// first step, the time step grounded ahead; see `session::Config`), spent before
+    /// the call's own grounding.
+    pub wait: Duration,
+    /// Time a second thread spent on work for this call before it (not part of the
+    /// call's latency: it ran while the robot acted and observed).
+    pub ahead: Duration,
     /// Grounding time.
     pub ground: Duration,
     /// Solving time.
@@ -50,6 +57,13 @@ pub struct StepStats {
     pub atoms: u32,
     /// Ground rules.
     pub rules: usize,
+}
+
+impl StepStats {
+    /// The step's reasoning latency: waiting, grounding and solving.
+    pub fn latency(&self) -> Duration {
+        self.wait + self.ground + self.solve
+    }
 }
 
 /// Reasons at step `k` over `history`.
@@ -101,6 +115,8 @@ pub fn decide(
     .map_err(|e| format!("reasoning at step {k}: {e}"))?;
     let solve = t1.elapsed();
     let stats = StepStats {
+        wait: Duration::ZERO,
+        ahead: Duration::ZERO,
         ground,
         solve,
         atoms: ctl.program().atom_count,

@@ -71,6 +71,14 @@ pub struct Config {
     /// 13.5-18 ms when the session reasoned it, 7.6-9.0 ms with the background start
     /// (A/B of 6 runs); see docs/PERFORMANCE.md, "Agent"]
     pub background_start: bool,
+    /// In incremental mode, ground the next step's new time step (`step(t)` for the
+    /// horizon of step k+1) in a second thread as soon as step k is decided, while the
+    /// robot acts and observes; the next call waits for it if it is not done
+    /// ([`StepStats::wait`](crate::reason::StepStats)). The time step's rules read no
+    /// history and no atom of the now part that is not external (the split's
+    /// invariant, `crate::parts`), so grounding it before the next step's history and
+    /// now part gives the same program. [default true: see docs/PERFORMANCE.md, "Agent"]
+    pub ground_ahead: bool,
 }
 
 impl Default for Config {
@@ -80,6 +88,7 @@ impl Default for Config {
             spare_names: 2,
             growing_solver: false,
             background_start: true,
+            ground_ahead: true,
         }
     }
 }
@@ -100,9 +109,9 @@ pub struct Reasoner {
     config: Config,
     split: Option<Arc<Split>>,
     session: Option<Session>,
-    /// A session grounding its first step in a second thread (see
-    /// [`Config::background_start`]).
-    starting: Option<JoinHandle<Result<Session, String>>>,
+    /// The session, working in a second thread: grounding its first step (see
+    /// [`Config::background_start`]) or the next time step ([`Config::ground_ahead`]).
+    background: Option<JoinHandle<Result<Session, String>>>,
 }
 
 impl Reasoner {
@@ -123,7 +132,7 @@ impl Reasoner {
             config,
             split,
             session: None,
-            starting: None,
+            background: None,
         }
     }
 
@@ -143,12 +152,14 @@ impl Reasoner {
         let Some(split) = &self.split else {
             return reason::decide(knowledge, history, k, max_len);
         };
-        if let Some(started) = self.starting.take() {
-            let session = started
+        let waited = Instant::now();
+        if let Some(working) = self.background.take() {
+            let session = working
                 .join()
                 .map_err(|_| format!("reasoning at step {k}: the session's thread failed"))??;
             self.session = Some(session);
         }
+        let wait = waited.elapsed();
         let needed = history.activities.len() as u32 + 1;
         if self.session.as_ref().is_none_or(|s| s.max_name < needed) {
             self.session = None;
@@ -158,29 +169,51 @@ impl Reasoner {
                 let split = Arc::clone(split);
                 let past = history.clone();
                 let exogenous = knowledge.exogenous_actions.clone();
-                self.starting = Some(std::thread::spawn(move || {
+                self.background = Some(std::thread::spawn(move || {
+                    let started = Instant::now();
                     let mut session = Session::new(&split, max_len, max_name, growing);
                     session.ground(&exogenous, &past, k)?;
                     // The engine's kept fact propagation, which the next step's solve
                     // call would otherwise build first.
                     session.ctl.prepare_solve();
+                    session.ahead = started.elapsed();
                     Ok(session)
                 }));
-                return reason::decide(knowledge, history, k, max_len);
+                let mut decision = reason::decide(knowledge, history, k, max_len)?;
+                decision.stats.wait = wait;
+                return Ok(decision);
             }
             self.session = Some(Session::new(split, max_len, max_name, growing));
         }
         let session = self.session.as_mut().expect("the session was just made");
-        session.decide(knowledge, history, k)
+        let mut decision = session.decide(knowledge, history, k)?;
+        decision.stats.wait = wait;
+        // Ahead only when the run goes on in this session: not after `finish` (or no
+        // intention), not when a `start` needs more names than the session has.
+        let goes_on = decision.intended.as_deref().is_some_and(|a| a != "finish");
+        let starts = decision
+            .intended
+            .as_deref()
+            .is_some_and(|a| a.starts_with("start("));
+        if self.config.ground_ahead && goes_on && session.max_name >= needed + u32::from(starts) {
+            let mut session = self.session.take().expect("the session decided");
+            self.background = Some(std::thread::spawn(move || {
+                let started = Instant::now();
+                session.ground_ahead(k + 1)?;
+                session.ahead = started.elapsed();
+                Ok(session)
+            }));
+        }
+        Ok(decision)
     }
 }
 
 impl Drop for Reasoner {
-    /// Waits for a session still grounding in the background (its work is not left
+    /// Waits for a session still working in the background (its work is not left
     /// running into whatever the caller does next).
     fn drop(&mut self) {
-        if let Some(started) = self.starting.take() {
-            let _ = started.join();
+        if let Some(working) = self.background.take() {
+            let _ = working.join();
         }
     }
 }
@@ -207,6 +240,9 @@ pub struct Session {
     scanned: usize,
     /// The externals over time (`occurs/2`, `impossible/2`), by time, not closed yet.
     closable: std::collections::BTreeMap<i32, Vec<Symbol>>,
+    /// The time a second thread spent on work for the next call (its first grounding,
+    /// a time step ahead), reported in that call's [`StepStats::ahead`].
+    ahead: std::time::Duration,
 }
 
 impl Session {
@@ -237,6 +273,7 @@ impl Session {
             calls: 0,
             scanned: 0,
             closable: std::collections::BTreeMap::new(),
+            ahead: std::time::Duration::ZERO,
         }
     }
 
@@ -303,6 +340,40 @@ impl Session {
         t
     }
 
+    /// Adds to `parts` the time steps up to the horizon of step `k` that are not grounded
+    /// yet (counting them grounded).
+    fn step_parts(&mut self, k: u32, parts: &mut Vec<Part>) {
+        let step = self.ctl.symbols_mut().strings_mut().intern("step");
+        let horizon = k + self.max_len + 1;
+        for t in self.next_step..=horizon {
+            parts.push(Part {
+                name: step,
+                args: vec![Symbol::int(t as i32)],
+            });
+        }
+        self.next_step = self.next_step.max(horizon + 1);
+    }
+
+    /// Grounds the time steps that reasoning at step `k` needs beyond the ones grounded
+    /// (one, `step(k + max_len + 1)`, after a call at step k-1), ahead of that call's
+    /// history and now part ([`Config::ground_ahead`]).
+    pub fn ground_ahead(&mut self, k: u32) -> Result<(), String> {
+        if !self.started {
+            return Ok(());
+        }
+        let mut parts = Vec::new();
+        self.step_parts(k, &mut parts);
+        if parts.is_empty() {
+            return Ok(());
+        }
+        self.ctl.ground_parts(&parts).map(|_| ()).map_err(|e| {
+            format!(
+                "grounding ahead of step {k}: {e}\n{}",
+                self.ctl.diagnostics().render(self.ctl.sources())
+            )
+        })
+    }
+
     /// The grounding half of [`Session::decide`]: grounds step `k` (the new history,
     /// time steps and past steps, the now part) and switches the guards, so that the
     /// next solve call reasons at step `k`. `exogenous_actions` are the domain's
@@ -328,15 +399,8 @@ impl Session {
             name: symbols.strings_mut().intern(&part_name),
             args: Vec::new(),
         });
-        let step = symbols.strings_mut().intern("step");
-        let horizon = k + self.max_len + 1;
-        for t in self.next_step..=horizon {
-            parts.push(Part {
-                name: step,
-                args: vec![Symbol::int(t as i32)],
-            });
-        }
-        self.next_step = self.next_step.max(horizon + 1);
+        self.step_parts(k, &mut parts);
+        let symbols = self.ctl.symbols_mut();
         let past = symbols.strings_mut().intern("past");
         for i in self.next_past..k {
             parts.push(Part {
@@ -396,6 +460,8 @@ impl Session {
             })
             .map_err(err)?;
         let stats = StepStats {
+            wait: std::time::Duration::ZERO,
+            ahead: std::mem::take(&mut self.ahead),
             ground,
             solve: t1.elapsed(),
             atoms: self.ctl.program().atom_count,

@@ -66,7 +66,8 @@ pub fn text(trace: &Trace, stats: bool) -> String {
         if let (true, Some(st)) = (stats, &s.stats) {
             let _ = writeln!(
                 t,
-                "        stats      ground {:.2} ms, solve {:.2} ms, {} atoms, {} rules",
+                "        stats      wait {:.2} ms, ground {:.2} ms, solve {:.2} ms, {} atoms, {} rules",
+                st.wait.as_secs_f64() * 1e3,
                 st.ground.as_secs_f64() * 1e3,
                 st.solve.as_secs_f64() * 1e3,
                 st.atoms,
@@ -125,6 +126,7 @@ pub fn json_lines(trace: &Trace, stats: bool) -> String {
             o.insert(
                 "stats".into(),
                 json!({
+                    "wait_ms": st.wait.as_secs_f64() * 1e3,
                     "ground_ms": st.ground.as_secs_f64() * 1e3,
                     "solve_ms": st.solve.as_secs_f64() * 1e3,
                     "atoms": st.atoms,

@@ -2,9 +2,10 @@
 //! behave like one-shot reasoning (the whole program grounded at every step): the same
 //! actions, results, plans, outcome and final state at every step of the six scenarios,
 //! and an equally good run in a small corridor world; with a solver built at every
-//! step, with one growing solver per session, and with the default reasoner (whose
-//! sessions' first steps are reasoned one-shot while the session grounds them in a
-//! second thread).
+//! step, with one growing solver per session, with the next time step grounded ahead
+//! in a second thread, and with the default reasoner (whose sessions' first steps are
+//! reasoned one-shot while the session grounds them in a second thread, and which
+//! grounds ahead).
 //!
 //! Ties: the two modes ground different (equivalent) programs, so where several answer
 //! sets are optimal they may pick different ones. Diagnoses differ so at a few steps
@@ -19,13 +20,15 @@ use aspire_agent::corridor::Corridor;
 use aspire_agent::session::Config;
 use aspire_agent::{Trace, run_builtin_with, run_text_with_domain_and};
 
-/// Every step of a session reasoned by the session (no background start).
+/// Every step of a session reasoned by the session (no background start), each step
+/// grounding all it needs in its own call (no time step ahead).
 fn config(incremental: bool, spare_names: u32) -> Config {
     Config {
         incremental,
         spare_names,
         growing_solver: false,
         background_start: false,
+        ground_ahead: false,
     }
 }
 
@@ -75,6 +78,16 @@ fn the_six_scenarios_incrementally() {
             &one_shot,
             &default,
             &format!("scenario {} (default)", i + 1),
+        );
+        let ahead = Config {
+            ground_ahead: true,
+            ..config(true, 2)
+        };
+        let inc = run_builtin_with(i, &ahead).expect("incremental run grounding ahead");
+        same(
+            &one_shot,
+            &inc,
+            &format!("scenario {} (ground ahead)", i + 1),
         );
         for spare in [0, 2] {
             let inc = run_builtin_with(i, &config(true, spare)).expect("incremental run");
