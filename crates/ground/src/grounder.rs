@@ -134,6 +134,9 @@ pub struct Grounder {
     pub(crate) facts: crate::facts::FactStore,
     /// Whether `#external query(t).` of part `check(t)` was added for `#include <incmode>.`
     incmode: bool,
+    /// The calls that grounded several instances of a part as one (each has its own
+    /// part predicate, see [`crate::instances`]).
+    part_calls: u32,
 }
 
 impl std::fmt::Debug for Grounder {
@@ -168,6 +171,7 @@ impl Grounder {
             stats: GroundStats::default(),
             facts: crate::facts::FactStore::default(),
             incmode: false,
+            part_calls: 0,
         }
     }
 
@@ -326,6 +330,8 @@ impl Grounder {
         let mut rules: Vec<ir::Rule> = Vec::new();
         let mut directives = Directives::default();
         let mut projections = rewrite::project::Projections::default();
+        // The part predicates of this call with their facts (`crate::instances`).
+        let mut instances: Vec<(PredId, Vec<Vec<Symbol>>)> = Vec::new();
         {
             let mut lw = Lowerer {
                 symbols,
@@ -334,25 +340,80 @@ impl Grounder {
                 projections: &mut projections,
                 diags,
             };
-            for part in parts {
+            for group in crate::instances::group(parts) {
+                let arity = group.args[0].len();
+                // Several instances: one lowering, the parameters ranging over a new
+                // internal predicate (`crate::instances`).
+                let many = group.args.len() > 1;
+                let part_pred = many.then(|| {
+                    self.part_calls += 1;
+                    let name = format!("#part_{}@{}", lw.symbols.str(group.name), self.part_calls);
+                    let sig = Sig {
+                        name: lw.symbols.strings_mut().intern(&name),
+                        arity: arity as u32,
+                        negated: false,
+                    };
+                    instances.push((lw.preds.intern(sig), group.args.clone()));
+                    sig.name
+                });
                 for s in &self.stored {
-                    if s.part != part.name || s.params.len() != part.args.len() {
+                    if s.part != group.name || s.params.len() != arity {
                         continue;
                     }
-                    let mut params = HashMap::default();
-                    for (p, &v) in s.params.iter().zip(&part.args) {
-                        params.insert(p.name, rewrite::consts::symbol_term(v, lw.symbols, p.span));
+                    if let Some(pred) = part_pred {
+                        let names: Vec<StrId> = s.params.iter().map(|p| p.name).collect();
+                        let one = if crate::instances::mentions(&s.stmt.kind, &names) {
+                            crate::instances::with_part_literal(&s.stmt, pred, &names)
+                        } else if matches!(s.stmt.kind, ast::StatementKind::CrRule(_)) {
+                            None
+                        } else {
+                            Some(s.stmt.clone())
+                        };
+                        if let Some(stmt) = one {
+                            let mut params = HashMap::default();
+                            for p in &s.params {
+                                let var = format!("#P{}", lw.symbols.str(p.name));
+                                let var = lw.symbols.strings_mut().intern(&var);
+                                params.insert(
+                                    p.name,
+                                    ast::Term {
+                                        span: p.span,
+                                        kind: ast::TermKind::Var(var),
+                                    },
+                                );
+                            }
+                            rewrite::statement(
+                                &stmt,
+                                s.origin,
+                                &consts,
+                                &params,
+                                &mut self.cr_index,
+                                &mut lw,
+                                &mut rules,
+                                &mut directives,
+                            );
+                            continue;
+                        }
                     }
-                    rewrite::statement(
-                        &s.stmt,
-                        s.origin,
-                        &consts,
-                        &params,
-                        &mut self.cr_index,
-                        &mut lw,
-                        &mut rules,
-                        &mut directives,
-                    );
+                    for args in &group.args {
+                        let mut params = HashMap::default();
+                        for (p, &v) in s.params.iter().zip(args) {
+                            params.insert(
+                                p.name,
+                                rewrite::consts::symbol_term(v, lw.symbols, p.span),
+                            );
+                        }
+                        rewrite::statement(
+                            &s.stmt,
+                            s.origin,
+                            &consts,
+                            &params,
+                            &mut self.cr_index,
+                            &mut lw,
+                            &mut rules,
+                            &mut directives,
+                        );
+                    }
                 }
             }
         }
@@ -385,6 +446,15 @@ impl Grounder {
             self.domains.push(Domain::new(sig));
         }
         let starts: IndexVec<PredId, u32> = self.domains.iter().map(Domain::len).collect();
+        // The argument tuples of the instances grounded as one.
+        for (pred, tuples) in &instances {
+            for args in tuples {
+                let d = &mut self.domains[*pred];
+                let (pos, _) = d.insert(args);
+                d.set_fact(pos);
+            }
+            self.heads.insert(*pred);
+        }
         // The plain facts of the parts go straight into their domains.
         for part in parts {
             if !part.args.is_empty() {

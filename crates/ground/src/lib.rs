@@ -49,6 +49,7 @@ pub mod fixpoint;
 pub mod grounder;
 pub mod head;
 pub mod index;
+pub mod instances;
 pub mod instantiate;
 pub mod ir;
 pub mod nonmonotone;

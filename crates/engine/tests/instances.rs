@@ -1,0 +1,155 @@
+//! Several instances of a part in one ground call (`step(1)`, `step(2)`, … grounded as
+//! one, `aspire_ground::instances`) must mean what the instances mean one by one: for
+//! random programs of a part `step(tt)`, grounding `base` and `step(1..n)` in one call
+//! gives the answer sets (and optimal costs) of the one-shot program in which every
+//! statement of the part is written out once per value, `tt` replaced by it.
+
+use aspire_engine::{Control, Options, Part, Symbol};
+
+/// A small deterministic generator (xorshift64*).
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+    fn below(&mut self, n: u64) -> u64 {
+        self.next() % n
+    }
+}
+
+const BASE: &str = "d(1..3).\n";
+
+/// Statements of the part, over its parameter `tt`: normal rules with a choice between
+/// `p` and `q`, arithmetic on the parameter, rules reading other instances' atoms,
+/// choices, constraints, weak constraints (with and without the parameter in the
+/// tuple), externals, aggregates, pools, intervals, `#show` terms, and statements that
+/// do not mention the parameter.
+const TEMPLATES: &[&str] = &[
+    "p(X,tt) :- d(X), not q(X,tt).",
+    "q(X,tt) :- d(X), not p(X,tt).",
+    "r(tt) :- p(X,tt), X < tt.",
+    "r(tt) :- q(X,tt), X >= tt.",
+    "s(X,tt) :- r(T), T = tt-1, d(X).",
+    "s(X,tt) :- p(X,tt+1).",
+    "{ c(X,tt) : d(X) } 1 :- tt > 1.",
+    ":- c(X,tt), p(X,tt).",
+    ":- r(tt), not s(1,tt), tt = 2.",
+    ":~ p(X,tt). [1@1,X,tt]",
+    ":~ q(X,tt). [1,X]",
+    ":~ c(X,tt). [tt@2]",
+    "#external e(tt).",
+    "#external e2(X) : d(X), X = tt.",
+    "y(X) :- e2(X), e(tt).",
+    "n(tt,N) :- N = #count{ X : p(X,tt) }.",
+    "m(tt) :- #sum{ X,Y : p(X,Y), Y <= tt } >= 3.",
+    "f(tt).",
+    "g(tt+1) :- f(tt).",
+    "k(tt;tt+1) :- r(tt).",
+    "i(1..tt).",
+    "u(X) :- d(X), X = tt, not r(tt).",
+    "w :- p(1,2), q(2,3).",
+    "#show h(tt) : p(1,tt).",
+    "v(tt*2,X) :- q(X,tt), X != tt.",
+];
+
+fn program(rng: &mut Rng) -> Vec<&'static str> {
+    let n = 3 + rng.below(8) as usize;
+    (0..n)
+        .map(|_| TEMPLATES[rng.below(TEMPLATES.len() as u64) as usize])
+        .collect()
+}
+
+fn all_models() -> Options {
+    let mut o = Options {
+        models: 0,
+        ..Options::default()
+    };
+    o.solve.opt_mode = aspire_solve::OptMode::OptN;
+    o
+}
+
+/// The optimal answer sets, each as its sorted shown atoms and its costs, sorted.
+fn answers(ctl: &mut Control) -> Vec<String> {
+    let mut out: Vec<(Vec<i64>, String)> = Vec::new();
+    ctl.solve(&[], &mut |c, m| {
+        let mut v = c.shown_strings(m);
+        v.sort();
+        let costs: Vec<i64> = m
+            .priorities
+            .iter()
+            .zip(&m.costs)
+            .filter(|(_, c)| **c != 0)
+            .flat_map(|(&p, &c)| [i64::from(p), c])
+            .collect();
+        out.push((costs, v.join(" ")));
+        true
+    })
+    .expect("solves");
+    if let Some(best) = out.iter().map(|o| o.0.clone()).min() {
+        out.retain(|o| o.0 == best);
+    }
+    let mut out: Vec<String> = out.into_iter().map(|(c, m)| format!("{m} {c:?}")).collect();
+    out.sort();
+    out.dedup();
+    out
+}
+
+fn part(ctl: &mut Control, name: &str, args: Vec<Symbol>) -> Part {
+    Part {
+        name: ctl.symbols_mut().strings_mut().intern(name),
+        args,
+    }
+}
+
+/// `base` and `step(1..=n)` of the part program, in one ground call.
+fn in_one_call(statements: &[&str], n: i32) -> Vec<String> {
+    let mut text = format!("{BASE}#program step(tt).\n");
+    for s in statements {
+        text.push_str(s);
+        text.push('\n');
+    }
+    let mut ctl = Control::new(all_models());
+    ctl.add_text("parts.lp", &text);
+    let mut parts = vec![part(&mut ctl, "base", Vec::new())];
+    for v in 1..=n {
+        parts.push(part(&mut ctl, "step", vec![Symbol::int(v)]));
+    }
+    ctl.ground_parts(&parts).expect("the parts ground");
+    answers(&mut ctl)
+}
+
+/// The same program written out: each statement once per value.
+fn written_out(statements: &[&str], n: i32) -> Vec<String> {
+    let mut text = String::from(BASE);
+    for v in 1..=n {
+        for s in statements {
+            text.push_str(&s.replace("tt", &format!("({v})")));
+            text.push('\n');
+        }
+    }
+    let mut ctl = Control::new(all_models());
+    ctl.add_text("written-out.lp", &text);
+    ctl.ground().expect("the written-out program grounds");
+    answers(&mut ctl)
+}
+
+#[test]
+fn instances_grounded_as_one_equal_the_instances_written_out() {
+    for seed in 0..400u64 {
+        let mut rng = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
+        let statements = program(&mut rng);
+        let n = 1 + rng.below(4) as i32;
+        let a = in_one_call(&statements, n);
+        let b = written_out(&statements, n);
+        assert_eq!(
+            a,
+            b,
+            "seed {seed}, step(1..{n}) of\n{}",
+            statements.join("\n")
+        );
+    }
+}
