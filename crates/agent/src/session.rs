@@ -23,12 +23,17 @@
 //! horizon with the externals of all its actions (about three times the one-shot
 //! program of that step). So by default ([`Config::background_start`]) the first step
 //! of a session is decided by the one-shot reasoner while a second thread makes the
-//! session and grounds that step in it ([`Session::ground`]: everything but the
-//! solve call, whose solver is built afresh at every call anyway, and the engine's
-//! fact propagation, `Control::prepare_solve`); the next call joins the thread and
-//! goes on with the session. The decision of that step is the one-shot reasoner's
-//! (where several answer sets are optimal, the two reasoners may break the tie
-//! differently; each is deterministic).
+//! session and grounds in it what the next step needs ([`Session::start`]: the
+//! history, the time steps up to the next step's horizon, the past steps, not the now
+//! part of the step decided one-shot; then the engine's fact propagation,
+//! `Control::prepare_solve`); the next call joins the thread and goes on with the
+//! session. The decision of that step is the one-shot reasoner's (where several answer
+//! sets are optimal, the two reasoners may break the tie differently; each is
+//! deterministic).
+//!
+//! Once a step is decided, a second thread grounds the time step the next one adds
+//! ([`Config::ground_ahead`]) while the robot acts and observes. A call that has to
+//! wait for a second thread counts the wait in its latency ([`StepStats::latency`]).
 //!
 //! When the mind cannot be split (a domain whose laws the split does not handle), the
 //! agent reasons one-shot at every step ([`crate::reason::decide`]).
@@ -64,12 +69,15 @@ pub struct Config {
     /// see docs/PERFORMANCE.md, "Agent"]
     pub growing_solver: bool,
     /// In incremental mode, decide the first step of a session one-shot while a second
-    /// thread grounds that step in the new session, which takes over at the next step.
+    /// thread grounds in the new session what the next step needs
+    /// ([`Session::start`]); the session takes over at the next step.
     /// [default true: a session's first step grounds everything it will extend
     /// (the externals make it about three times the one-shot program: 13,890 rules
     /// against 4,114 at step 1 of scenario 5): the scenarios' slowest steps were
     /// 13.5-18 ms when the session reasoned it, 7.6-9.0 ms with the background start
-    /// (A/B of 6 runs); see docs/PERFORMANCE.md, "Agent"]
+    /// (A/B of 6 runs, session 6, not counting the next step's wait for the thread,
+    /// which was 1.5-6.5 ms; with the start's grounding a third cheaper in session 8
+    /// the wait is 1-3 ms); see docs/PERFORMANCE.md, "Agent"]
     pub background_start: bool,
     /// In incremental mode, ground the next step's new time step (`step(t)` for the
     /// horizon of step k+1) in a second thread as soon as step k is decided, while the
@@ -163,8 +171,11 @@ impl Reasoner {
         let needed = history.activities.len() as u32 + 1;
         if self.session.as_ref().is_none_or(|s| s.max_name < needed) {
             self.session = None;
-            let (max_name, growing) =
-                (needed + self.config.spare_names, self.config.growing_solver);
+            let (max_name, growing, ahead) = (
+                needed + self.config.spare_names,
+                self.config.growing_solver,
+                self.config.ground_ahead,
+            );
             if self.config.background_start {
                 let split = Arc::clone(split);
                 let past = history.clone();
@@ -172,7 +183,7 @@ impl Reasoner {
                 self.background = Some(std::thread::spawn(move || {
                     let started = Instant::now();
                     let mut session = Session::new(&split, max_len, max_name, growing);
-                    session.ground(&exogenous, &past, k)?;
+                    session.start(&exogenous, &past, k, k + u32::from(ahead))?;
                     // The engine's kept fact propagation, which the next step's solve
                     // call would otherwise build first.
                     session.ctl.prepare_solve();
@@ -384,6 +395,34 @@ impl Session {
         history: &History,
         k: u32,
     ) -> Result<(), String> {
+        self.ground_for(exogenous_actions, history, k, true, k)
+    }
+
+    /// What a session made for step `k` grounds while that step is decided one-shot
+    /// ([`Config::background_start`]): everything [`Session::ground`] would but the now
+    /// part (released at the next step before any solve call: its rules would only be
+    /// pruned), and the time steps up to the horizon of step `reach` (`k + 1` when the
+    /// session grounds ahead).
+    pub fn start(
+        &mut self,
+        exogenous_actions: &BTreeSet<String>,
+        history: &History,
+        k: u32,
+        reach: u32,
+    ) -> Result<(), String> {
+        self.ground_for(exogenous_actions, history, k, false, reach)
+    }
+
+    /// Grounds the history, the time steps up to the horizon of step `reach`, the past
+    /// steps before `k`, and with `now` the now part of `k`, whose guard it sets.
+    fn ground_for(
+        &mut self,
+        exogenous_actions: &BTreeSet<String>,
+        history: &History,
+        k: u32,
+        now: bool,
+        reach: u32,
+    ) -> Result<(), String> {
         self.calls += 1;
         let facts = self.history_delta(history);
         let part_name = format!("aspire_history_{}", self.calls);
@@ -399,7 +438,7 @@ impl Session {
             name: symbols.strings_mut().intern(&part_name),
             args: Vec::new(),
         });
-        self.step_parts(k, &mut parts);
+        self.step_parts(reach, &mut parts);
         let symbols = self.ctl.symbols_mut();
         let past = symbols.strings_mut().intern("past");
         for i in self.next_past..k {
@@ -409,11 +448,12 @@ impl Session {
             });
         }
         self.next_past = self.next_past.max(k);
-        parts.push(Part {
-            name: symbols.strings_mut().intern("now"),
-            args: vec![Symbol::int(k as i32)],
-        });
-        let guard = symbols.function_str("current_step", &[Symbol::int(k as i32)], false);
+        if now {
+            parts.push(Part {
+                name: symbols.strings_mut().intern("now"),
+                args: vec![Symbol::int(k as i32)],
+            });
+        }
         if let Err(e) = self.ctl.ground_parts(&parts) {
             return Err(format!(
                 "reasoning at step {k}: {e}\n{}",
@@ -421,6 +461,13 @@ impl Session {
             ));
         }
         self.close_past(exogenous_actions, k);
+        if !now {
+            return Ok(());
+        }
+        let guard =
+            self.ctl
+                .symbols_mut()
+                .function_str("current_step", &[Symbol::int(k as i32)], false);
         let err = |e: aspire_engine::Error| format!("reasoning at step {k}: {e}");
         if let Some(old) = self.guard.take()
             && old != guard
