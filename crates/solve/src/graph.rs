@@ -19,7 +19,44 @@ pub(crate) const NONE: u32 = u32::MAX;
 /// Returns the component of each node (`NONE` for trivial ones) and the number of
 /// non-trivial components.
 pub(crate) fn nontrivial_sccs(succ: &[Vec<u32>]) -> (Vec<u32>, u32) {
-    let n = succ.len();
+    nontrivial_sccs_of(succ.len(), |v| &succ[v])
+}
+
+/// A graph in compressed rows: the successors of `v` are
+/// `targets[offsets[v]..offsets[v + 1]]`.
+pub(crate) struct Csr {
+    pub offsets: Vec<u32>,
+    pub targets: Vec<u32>,
+}
+
+impl Csr {
+    /// The graph over `0..n` of the edges `edges` enumerates (called twice: once to
+    /// count, once to fill).
+    pub fn build(n: usize, edges: impl Fn(&mut dyn FnMut(u32, u32))) -> Csr {
+        let mut offsets = vec![0u32; n + 1];
+        edges(&mut |from, _| offsets[from as usize + 1] += 1);
+        for v in 0..n {
+            offsets[v + 1] += offsets[v];
+        }
+        let mut fill = offsets.clone();
+        let mut targets = vec![0u32; offsets[n] as usize];
+        edges(&mut |from, to| {
+            targets[fill[from as usize] as usize] = to;
+            fill[from as usize] += 1;
+        });
+        Csr { offsets, targets }
+    }
+
+    /// The non-trivial SCCs, as [`nontrivial_sccs`].
+    pub fn nontrivial_sccs(&self) -> (Vec<u32>, u32) {
+        let n = self.offsets.len() - 1;
+        nontrivial_sccs_of(n, |v| {
+            &self.targets[self.offsets[v] as usize..self.offsets[v + 1] as usize]
+        })
+    }
+}
+
+fn nontrivial_sccs_of<'a>(n: usize, succ: impl Fn(usize) -> &'a [u32]) -> (Vec<u32>, u32) {
     let mut index = vec![u32::MAX; n];
     let mut low = vec![0u32; n];
     let mut on_stack = vec![false; n];
@@ -40,7 +77,7 @@ pub(crate) fn nontrivial_sccs(succ: &[Vec<u32>]) -> (Vec<u32>, u32) {
         stack.push(root);
         on_stack[root as usize] = true;
         while let Some(&(v, i)) = dfs.last() {
-            let vs = &succ[v as usize];
+            let vs = succ(v as usize);
             if i < vs.len() {
                 let w = vs[i];
                 let top = dfs.len() - 1;
@@ -62,22 +99,22 @@ pub(crate) fn nontrivial_sccs(succ: &[Vec<u32>]) -> (Vec<u32>, u32) {
                 low[u as usize] = low[u as usize].min(low[v as usize]);
             }
             if low[v as usize] == index[v as usize] {
-                let mut members = Vec::new();
-                loop {
-                    let w = stack.pop().expect("Tarjan stack holds the component");
+                // The component is the top of the stack down to `v` (no copy of it: most
+                // components are single atoms).
+                let start = stack
+                    .iter()
+                    .rposition(|&w| w == v)
+                    .expect("Tarjan stack holds the component");
+                let members = &stack[start..];
+                let nontrivial = members.len() > 1 || succ(v as usize).contains(&v);
+                for &w in members {
                     on_stack[w as usize] = false;
-                    members.push(w);
-                    if w == v {
-                        break;
-                    }
-                }
-                let self_loop = succ[v as usize].contains(&v);
-                if members.len() > 1 || self_loop {
-                    for &w in &members {
+                    if nontrivial {
                         scc[w as usize] = count;
                     }
-                    count += 1;
                 }
+                count += u32::from(nontrivial);
+                stack.truncate(start);
             }
         }
     }
@@ -99,5 +136,13 @@ mod tests {
         assert_ne!(scc[3], NONE);
         assert_ne!(scc[3], scc[0]);
         assert_eq!(scc[4], NONE);
+        let csr = Csr::build(g.len(), |e| {
+            for (v, ws) in g.iter().enumerate() {
+                for &w in ws {
+                    e(v as u32, w);
+                }
+            }
+        });
+        assert_eq!(csr.nontrivial_sccs(), (scc, n));
     }
 }

@@ -33,7 +33,7 @@ use aspire_cdcl::{Lit, Reification, Value};
 use aspire_program::{Atom, AtomLit, Body, ExternalValue, GroundProgram, HeadKind};
 
 use crate::external::can_support;
-use crate::graph::{NONE, nontrivial_sccs};
+use crate::graph::{Csr, NONE};
 use crate::minimal::MinimalityCheck;
 use crate::solver::{AtomState, SolveError, Solver};
 use crate::unfounded::{UfsAtom, UfsBody, Unfounded};
@@ -296,33 +296,38 @@ impl Solver {
         // Positive dependency graph among the atoms with rules in this step (a growing
         // solver takes the SCCs of all steps before each solve call instead, and
         // cannot shift a disjunction, see `growing.rs`).
-        let mut succ: Vec<Vec<u32>> = vec![Vec::new(); n as usize + 1];
-        for r in &p.rules {
-            if r.head.is_empty() {
-                continue;
-            }
+        if growing
+            && p.rules
+                .iter()
+                .any(|r| r.kind == HeadKind::Disjunctive && r.head.len() > 1)
+        {
+            return Err(SolveError::Growing("a disjunctive head"));
+        }
+        let graph = Csr::build(n as usize + 1, |edge| {
             if growing {
-                if r.kind == HeadKind::Disjunctive && r.head.len() > 1 {
-                    return Err(SolveError::Growing("a disjunctive head"));
-                }
-                continue;
+                return;
             }
-            for l in r.body.lits() {
-                if l.is_positive()
-                    && has_rule[l.atom().get() as usize]
-                    && !self.fact[l.atom().get() as usize]
-                {
-                    // An atom that stays external needs no support: it is on no cycle.
-                    for &h in &r.head {
-                        let h = h.get() as usize;
-                        if supportable[h] || !matches!(self.atom_state[h], AtomState::External(_)) {
-                            succ[h].push(l.atom().get());
+            for r in &p.rules {
+                for l in r.body.lits() {
+                    if l.is_positive()
+                        && has_rule[l.atom().get() as usize]
+                        && !self.fact[l.atom().get() as usize]
+                    {
+                        // An atom that stays external needs no support: it is on no
+                        // cycle.
+                        for &h in &r.head {
+                            let hi = h.get() as usize;
+                            if supportable[hi]
+                                || !matches!(self.atom_state[hi], AtomState::External(_))
+                            {
+                                edge(h.get(), l.atom().get());
+                            }
                         }
                     }
                 }
             }
-        }
-        let (scc, _) = nontrivial_sccs(&succ);
+        });
+        let (scc, _) = graph.nontrivial_sccs();
         self.step_scc = scc.clone();
         // Equivalences, then a variable for every other atom.
         let defined_by = self.substitute_atoms(p, old, &scc);
