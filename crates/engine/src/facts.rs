@@ -322,7 +322,10 @@ impl Facts {
         }
         p.unsupported_false(1..n);
         p.run();
-        let mut moved = Vec::new();
+        // At most every live rule goes to the solver's program (room made once: the
+        // vectors would otherwise be copied as they grow, at every call).
+        out.rules.reserve(live.rules.len() + extra.len());
+        let mut moved = Vec::with_capacity(live.rules.len());
         for (r, rule) in live.rules.iter_mut().enumerate() {
             if retired.get(r).copied().unwrap_or(false) {
                 continue;
