@@ -86,7 +86,7 @@ impl Solver {
     /// Builds the body literal of a conjunction; `None` if the body is false at the root.
     fn normal_body(&mut self, lits: &[AtomLit]) -> Option<(Lit, Vec<Lit>, BodyDesc)> {
         let mut ls = Vec::with_capacity(lits.len());
-        let mut pos = Vec::new();
+        let mut pos = Vec::with_capacity(lits.len());
         for &l in lits {
             let sl = self.lit(l);
             match self.sat.root_value(sl) {
@@ -205,11 +205,12 @@ impl Solver {
         // New atoms get their literal below: a fact is `true`, an atom without rules
         // `false`, an atom defined by a single rule its body (equivalence), and any
         // other atom a variable of its own.
-        while (self.atom_lit.len() as u32) <= n {
-            self.atom_lit.push(Lit::UNDEF);
-            self.atom_state.push(AtomState::Open);
-            self.fact.push(false);
-            self.supports.push(Vec::new());
+        let len = n as usize + 1;
+        if self.atom_lit.len() < len {
+            self.atom_lit.resize(len, Lit::UNDEF);
+            self.atom_state.resize(len, AtomState::Open);
+            self.fact.resize(len, false);
+            self.supports.resize_with(len, Vec::new);
         }
         // Externals (`external.rs`): an atom that a rule of this step can support is
         // not external; a release is final.
