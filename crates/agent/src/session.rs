@@ -46,6 +46,7 @@ use aspire_engine::{Control, ExternalValue, Options, Part, Symbol, SymbolRef};
 use std::collections::BTreeSet;
 use std::fmt::Write as _;
 use std::sync::Arc;
+use std::sync::mpsc;
 use std::thread::JoinHandle;
 use std::time::Instant;
 
@@ -117,9 +118,11 @@ pub struct Reasoner {
     config: Config,
     split: Option<Arc<Split>>,
     session: Option<Session>,
-    /// The session, working in a second thread: grounding its first step (see
+    /// The second thread, made at the first background job and kept for the run.
+    worker: Option<Worker>,
+    /// Whether the session is in the worker: grounding its first step (see
     /// [`Config::background_start`]) or the next time step ([`Config::ground_ahead`]).
-    background: Option<JoinHandle<Result<Session, String>>>,
+    background: bool,
 }
 
 impl Reasoner {
@@ -140,7 +143,8 @@ impl Reasoner {
             config,
             split,
             session: None,
-            background: None,
+            worker: None,
+            background: false,
         }
     }
 
@@ -161,10 +165,12 @@ impl Reasoner {
             return reason::decide(knowledge, history, k, max_len);
         };
         let waited = Instant::now();
-        if let Some(working) = self.background.take() {
-            let session = working
-                .join()
-                .map_err(|_| format!("reasoning at step {k}: the session's thread failed"))??;
+        if std::mem::take(&mut self.background) {
+            let session = self
+                .worker
+                .as_ref()
+                .and_then(Worker::result)
+                .ok_or_else(|| format!("reasoning at step {k}: the session's thread failed"))??;
             self.session = Some(session);
         }
         let wait = waited.elapsed();
@@ -180,7 +186,7 @@ impl Reasoner {
                 let split = Arc::clone(split);
                 let past = history.clone();
                 let exogenous = knowledge.exogenous_actions.clone();
-                self.background = Some(std::thread::spawn(move || {
+                self.run_in_background(Box::new(move || {
                     let started = Instant::now();
                     let mut session = Session::new(&split, max_len, max_name, growing);
                     session.start(&exogenous, &past, k, k + u32::from(ahead))?;
@@ -208,7 +214,7 @@ impl Reasoner {
             .is_some_and(|a| a.starts_with("start("));
         if self.config.ground_ahead && goes_on && session.max_name >= needed + u32::from(starts) {
             let mut session = self.session.take().expect("the session decided");
-            self.background = Some(std::thread::spawn(move || {
+            self.run_in_background(Box::new(move || {
                 let started = Instant::now();
                 session.ground_ahead(k + 1)?;
                 session.ahead = started.elapsed();
@@ -219,13 +225,75 @@ impl Reasoner {
     }
 }
 
+impl Reasoner {
+    /// Hands `job` to the worker thread (made at the first job).
+    fn run_in_background(&mut self, job: Job) {
+        let worker = self.worker.get_or_insert_with(Worker::new);
+        if let Some(jobs) = &worker.jobs {
+            // A send fails only if the thread is gone; the next call reports it.
+            let _ = jobs.send(job);
+        }
+        self.background = true;
+    }
+}
+
 impl Drop for Reasoner {
     /// Waits for a session still working in the background (its work is not left
     /// running into whatever the caller does next).
     fn drop(&mut self) {
-        if let Some(working) = self.background.take() {
-            let _ = working.join();
+        if let Some(worker) = &mut self.worker {
+            if std::mem::take(&mut self.background) {
+                let _ = worker.result();
+            }
+            worker.jobs = None;
+            if let Some(t) = worker.thread.take() {
+                let _ = t.join();
+            }
         }
+    }
+}
+
+/// A job for the worker: the session's work in the background.
+type Job = Box<dyn FnOnce() -> Result<Session, String> + Send>;
+
+/// One thread for a run's background jobs, one at a time. A thread kept for the run
+/// starts each job at once and with its allocator's memory at hand; with a thread made
+/// per job, some of scenario 1's steps waited longer than the job itself took (by up
+/// to 0.15 ms), and its median step was 0.6-1.1 ms longer (two series of 15 runs).
+struct Worker {
+    /// `None` once the reasoner is dropped (the thread's loop ends).
+    jobs: Option<mpsc::Sender<Job>>,
+    done: mpsc::Receiver<Result<Session, String>>,
+    thread: Option<JoinHandle<()>>,
+}
+
+impl Worker {
+    fn new() -> Worker {
+        let (jobs, inbox) = mpsc::channel::<Job>();
+        let (outbox, done) = mpsc::channel();
+        let thread = std::thread::spawn(move || {
+            for job in inbox {
+                if outbox.send(job()).is_err() {
+                    break;
+                }
+            }
+        });
+        Worker {
+            jobs: Some(jobs),
+            done,
+            thread: Some(thread),
+        }
+    }
+
+    /// The result of the job handed over last (`None`: the thread failed).
+    fn result(&self) -> Option<Result<Session, String>> {
+        self.done.recv().ok()
+    }
+}
+
+impl std::fmt::Debug for Worker {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Worker").finish_non_exhaustive()
     }
 }
 
