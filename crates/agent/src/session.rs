@@ -77,16 +77,21 @@ pub struct Config {
     /// against 4,114 at step 1 of scenario 5): the scenarios' slowest steps were
     /// 13.5-18 ms when the session reasoned it, 7.6-9.0 ms with the background start
     /// (A/B of 6 runs, session 6, not counting the next step's wait for the thread,
-    /// which was 1.5-6.5 ms; with the start's grounding a third cheaper in session 8
-    /// the wait is 1-3 ms); see docs/PERFORMANCE.md, "Agent"]
+    /// which was 0.8-6.5 ms; with the start's grounding a third cheaper in session 8,
+    /// 0-4.5 ms at scenario 1's second step in six runs); see docs/PERFORMANCE.md,
+    /// "Agent"]
     pub background_start: bool,
     /// In incremental mode, ground the next step's new time step (`step(t)` for the
     /// horizon of step k+1) in a second thread as soon as step k is decided, while the
     /// robot acts and observes; the next call waits for it if it is not done
-    /// ([`StepStats::wait`](crate::reason::StepStats)). The time step's rules read no
-    /// history and no atom of the now part that is not external (the split's
-    /// invariant, `crate::parts`), so grounding it before the next step's history and
-    /// now part gives the same program. [default true: see docs/PERFORMANCE.md, "Agent"]
+    /// ([`StepStats::wait`](crate::reason::StepStats)). The time step's rules read the
+    /// history only at their own times, past every recorded step, and no atom of the
+    /// now part that is not external (the split's invariants, `crate::parts`), so
+    /// grounded before the next step's history and now part they have the same
+    /// instances; the atoms are numbered in another order (which changes the search),
+    /// and a few atoms without rules (false) differ. [default true: medians 0.4-1.1 ms
+    /// lower on scenarios 3, 5 and 6 in two A/B series (5 and 9 runs), within noise on
+    /// 1, 2 and 4; see docs/PERFORMANCE.md, "Agent"]
     pub ground_ahead: bool,
 }
 
