@@ -153,3 +153,27 @@ fn instances_grounded_as_one_equal_the_instances_written_out() {
         );
     }
 }
+
+/// The part predicate is internal: never shown, and no atom of the program.
+#[test]
+fn the_part_predicate_is_not_in_the_output() {
+    let mut ctl = Control::new(all_models());
+    ctl.add_text(
+        "parts.lp",
+        "#program step(tt). p(tt). q(tt) :- p(tt), not r(tt). { r(tt) }.",
+    );
+    let parts: Vec<Part> = (1..=3)
+        .map(|v| part(&mut ctl, "step", vec![Symbol::int(v)]))
+        .collect();
+    ctl.ground_parts(&parts).expect("the parts ground");
+    let names: Vec<String> = ctl
+        .program()
+        .atom_names
+        .iter()
+        .map(|&(_, s)| ctl.symbols().to_string(s))
+        .collect();
+    assert!(names.iter().all(|n| !n.starts_with('#')), "{names:?}");
+    let models = answers(&mut ctl);
+    assert_eq!(models.len(), 8);
+    assert!(models.iter().all(|m| !m.contains('#')), "{models:?}");
+}

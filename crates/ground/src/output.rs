@@ -102,6 +102,11 @@ impl Grounder {
         if self.config.emit_all_facts {
             for p in self.domains.indices() {
                 let d = &self.domains[p];
+                // Internal predicates (`#…`, e.g. the part predicates of
+                // `crate::instances`) are not the program's facts.
+                if symbols.str(d.sig.name).starts_with('#') {
+                    continue;
+                }
                 for pos in starts[p]..d.len() {
                     if d.is_fact(pos) {
                         self.emitter.atom_of(d, pos);
