@@ -55,9 +55,10 @@ use std::time::Instant;
 pub struct Config {
     /// Reason incrementally (one session per run) instead of grounding the whole
     /// program at every step. [default true: with the other defaults, on the six
-    /// scenarios median steps of 4.8-5.9 ms against 6.9-12.9 ms one-shot and slowest
-    /// steps of 7.4-12.4 ms against 8.4-14.8 ms (session 7); corridor R=10 median
-    /// 32-42 ms against 70-73 (sessions 6-7); see docs/PERFORMANCE.md, "Agent"]
+    /// scenarios median steps of 4.4-5.4 ms against 6.9-12.9 ms one-shot and slowest
+    /// steps of 7.3-12.2 ms against 8.6-15.2 ms (session 8, waits counted); corridor
+    /// R=10 median 32-42 ms against 70-73 (sessions 6-7; 31.7 ms in session 8); see
+    /// docs/PERFORMANCE.md, "Agent"]
     pub incremental: bool,
     /// Activity names a session has beyond the ones needed when it is made (each one
     /// makes every step's program bigger; a session without spare names is made anew
