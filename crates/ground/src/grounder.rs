@@ -360,6 +360,9 @@ impl Grounder {
                     if s.part != group.name || s.params.len() != arity {
                         continue;
                     }
+                    // What to lower: the statement once with its parameters as
+                    // variables, or once per instance with their values.
+                    let mut lowerings: Vec<(std::borrow::Cow<'_, ast::Statement>, _)> = Vec::new();
                     if let Some(pred) = part_pred {
                         let names: Vec<StrId> = s.params.iter().map(|p| p.name).collect();
                         let one = if crate::instances::mentions(&s.stmt.kind, &names) {
@@ -374,37 +377,25 @@ impl Grounder {
                             for p in &s.params {
                                 let var = format!("#P{}", lw.symbols.str(p.name));
                                 let var = lw.symbols.strings_mut().intern(&var);
-                                params.insert(
-                                    p.name,
-                                    ast::Term {
-                                        span: p.span,
-                                        kind: ast::TermKind::Var(var),
-                                    },
-                                );
+                                let kind = ast::TermKind::Var(var);
+                                params.insert(p.name, ast::Term { span: p.span, kind });
                             }
-                            rewrite::statement(
-                                &stmt,
-                                s.origin,
-                                &consts,
-                                &params,
-                                &mut self.cr_index,
-                                &mut lw,
-                                &mut rules,
-                                &mut directives,
-                            );
-                            continue;
+                            lowerings.push((std::borrow::Cow::Owned(stmt), params));
                         }
                     }
-                    for args in &group.args {
-                        let mut params = HashMap::default();
-                        for (p, &v) in s.params.iter().zip(args) {
-                            params.insert(
-                                p.name,
-                                rewrite::consts::symbol_term(v, lw.symbols, p.span),
-                            );
+                    if lowerings.is_empty() {
+                        for args in &group.args {
+                            let mut params = HashMap::default();
+                            for (p, &v) in s.params.iter().zip(args) {
+                                let value = rewrite::consts::symbol_term(v, lw.symbols, p.span);
+                                params.insert(p.name, value);
+                            }
+                            lowerings.push((std::borrow::Cow::Borrowed(&s.stmt), params));
                         }
+                    }
+                    for (stmt, params) in lowerings {
                         rewrite::statement(
-                            &s.stmt,
+                            &stmt,
                             s.origin,
                             &consts,
                             &params,
