@@ -14,25 +14,10 @@
 //! atoms get rules in several steps; it compares the growing solver with a plain one
 //! built at every call.
 
-use aspire_engine::{Control, ExternalValue, Options, Part, Symbol};
+mod support;
 
-/// A small deterministic generator (xorshift64*).
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
-    }
-    fn below(&mut self, n: u64) -> u64 {
-        self.next() % n
-    }
-    fn pick<'a>(&mut self, v: &[&'a str]) -> &'a str {
-        v[self.below(v.len() as u64) as usize]
-    }
-}
+use aspire_engine::{Control, ExternalValue, Symbol};
+use support::{Rng, all_models, answers, part};
 
 const PREDS: [&str; 3] = ["p", "q", "r"];
 
@@ -112,52 +97,6 @@ fn acyclic_statement(rng: &mut Rng, i: usize, kind: Kind) -> String {
 
 /// All answer sets (sorted shown atoms), sorted; with weak constraints, the optimal
 /// ones, each followed by its costs.
-fn answers(ctl: &mut Control) -> Vec<String> {
-    let mut out: Vec<(Vec<i64>, String)> = Vec::new();
-    ctl.solve(&[], &mut |c, m| {
-        let mut v = c.shown_strings(m);
-        v.sort();
-        // A level whose weak constraints ground away in one mode but not in the other
-        // shows up as a cost 0: compare the non-zero (priority, cost) pairs.
-        let costs: Vec<i64> = m
-            .priorities
-            .iter()
-            .zip(&m.costs)
-            .filter(|(_, c)| **c != 0)
-            .flat_map(|(&p, &c)| [i64::from(p), c])
-            .collect();
-        out.push((costs, v.join(" ")));
-        true
-    })
-    .expect("solves");
-    // optN reports improving models before the optimal ones.
-    if let Some(best) = out.iter().map(|o| o.0.clone()).min() {
-        out.retain(|o| o.0 == best);
-    }
-    let mut out: Vec<String> = out
-        .into_iter()
-        .map(|(c, m)| {
-            if c.is_empty() {
-                m
-            } else {
-                format!("{m} {c:?}")
-            }
-        })
-        .collect();
-    out.sort();
-    out.dedup();
-    out
-}
-
-fn all_models() -> Options {
-    let mut o = Options {
-        models: 0,
-        ..Options::default()
-    };
-    o.solve.opt_mode = aspire_solve::OptMode::OptN;
-    o
-}
-
 fn one_shot(statements: &[String], guards: &[ExternalValue]) -> Vec<String> {
     let mut text = String::from(BASE);
     for s in statements {
@@ -175,13 +114,6 @@ fn one_shot(statements: &[String], guards: &[ExternalValue]) -> Vec<String> {
     ctl.add_text("one-shot.lp", &text);
     ctl.ground().expect("the one-shot program grounds");
     answers(&mut ctl)
-}
-
-fn part(ctl: &mut Control, name: &str, args: Vec<Symbol>) -> Part {
-    Part {
-        name: ctl.symbols_mut().strings_mut().intern(name),
-        args,
-    }
 }
 
 fn guard(ctl: &mut Control, j: usize) -> Symbol {

@@ -4,22 +4,10 @@
 //! gives the answer sets (and optimal costs) of the one-shot program in which every
 //! statement of the part is written out once per value, `tt` replaced by it.
 
-use aspire_engine::{Control, Options, Part, Symbol};
+mod support;
 
-/// A small deterministic generator (xorshift64*).
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
-    }
-    fn below(&mut self, n: u64) -> u64 {
-        self.next() % n
-    }
-}
+use aspire_engine::{Control, Part, Symbol};
+use support::{Rng, all_models, answers, part};
 
 const BASE: &str = "d(1..3).\n";
 
@@ -61,48 +49,6 @@ fn program(rng: &mut Rng) -> Vec<&'static str> {
     (0..n)
         .map(|_| TEMPLATES[rng.below(TEMPLATES.len() as u64) as usize])
         .collect()
-}
-
-fn all_models() -> Options {
-    let mut o = Options {
-        models: 0,
-        ..Options::default()
-    };
-    o.solve.opt_mode = aspire_solve::OptMode::OptN;
-    o
-}
-
-/// The optimal answer sets, each as its sorted shown atoms and its costs, sorted.
-fn answers(ctl: &mut Control) -> Vec<String> {
-    let mut out: Vec<(Vec<i64>, String)> = Vec::new();
-    ctl.solve(&[], &mut |c, m| {
-        let mut v = c.shown_strings(m);
-        v.sort();
-        let costs: Vec<i64> = m
-            .priorities
-            .iter()
-            .zip(&m.costs)
-            .filter(|(_, c)| **c != 0)
-            .flat_map(|(&p, &c)| [i64::from(p), c])
-            .collect();
-        out.push((costs, v.join(" ")));
-        true
-    })
-    .expect("solves");
-    if let Some(best) = out.iter().map(|o| o.0.clone()).min() {
-        out.retain(|o| o.0 == best);
-    }
-    let mut out: Vec<String> = out.into_iter().map(|(c, m)| format!("{m} {c:?}")).collect();
-    out.sort();
-    out.dedup();
-    out
-}
-
-fn part(ctl: &mut Control, name: &str, args: Vec<Symbol>) -> Part {
-    Part {
-        name: ctl.symbols_mut().strings_mut().intern(name),
-        args,
-    }
 }
 
 /// `base` and `step(1..=n)` of the part program, in one ground call.
