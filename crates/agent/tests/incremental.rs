@@ -89,6 +89,16 @@ fn the_six_scenarios_incrementally() {
             &inc,
             &format!("scenario {} (ground ahead)", i + 1),
         );
+        let ahead = Config {
+            ground_ahead: true,
+            ..growing(2)
+        };
+        let inc = run_builtin_with(i, &ahead).expect("growing run grounding ahead");
+        same(
+            &one_shot,
+            &inc,
+            &format!("scenario {} (ground ahead, growing solver)", i + 1),
+        );
         for spare in [0, 2] {
             let inc = run_builtin_with(i, &config(true, spare)).expect("incremental run");
             same(
