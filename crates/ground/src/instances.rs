@@ -66,22 +66,15 @@ pub fn group(parts: &[crate::grounder::Part]) -> Vec<Group> {
     groups
 }
 
-/// Whether `t` is (or contains) one of the constants `params`.
-fn mentions_term(t: &Term, params: &[StrId]) -> bool {
-    match &t.kind {
-        TermKind::Function { name, args } => {
-            (args.is_empty() && params.contains(name))
-                || args.iter().any(|a| mentions_term(a, params))
-        }
-        TermKind::Call { args, .. } | TermKind::Tuple(args) | TermKind::Pool(args) => {
-            args.iter().any(|a| mentions_term(a, params))
-        }
-        TermKind::Unary(_, a) => mentions_term(a, params),
-        TermKind::Binary(_, a, b) | TermKind::Interval(a, b) => {
-            mentions_term(a, params) || mentions_term(b, params)
-        }
-        _ => false,
-    }
+/// Whether `t` names one of the constants `params` (where their substitution would put
+/// a value).
+fn mentions_term(t: &mut Term, params: &[StrId]) -> bool {
+    let mut found = false;
+    crate::rewrite::consts::substitute_with(t, &mut |n| {
+        found |= params.contains(&n);
+        None
+    });
+    found
 }
 
 /// Whether a statement mentions one of `params`.
@@ -106,7 +99,10 @@ pub fn with_part_literal(stmt: &Statement, name: StrId, params: &[StrId]) -> Opt
         StatementKind::Show(Show::Term { body, .. }) => body.push(literal),
         StatementKind::Project(Project::Atom { body, .. }) => body.push(literal),
         StatementKind::External(e) => {
-            if e.value.as_ref().is_some_and(|v| mentions_term(v, params)) {
+            if e.value
+                .clone()
+                .is_some_and(|mut v| mentions_term(&mut v, params))
+            {
                 return None;
             }
             e.body.push(literal);

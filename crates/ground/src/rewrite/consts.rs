@@ -123,7 +123,9 @@ fn resolve_one(
 }
 
 /// Replaces every constant term `n` of `t` for which `lookup(n)` gives a value.
-fn substitute_with(t: &mut Term, lookup: &mut dyn FnMut(StrId) -> Option<Term>) {
+/// Replaces each constant `c` of `t` (a name without arguments) by `lookup(c)`, where
+/// that is `Some`.
+pub(crate) fn substitute_with(t: &mut Term, lookup: &mut dyn FnMut(StrId) -> Option<Term>) {
     match &mut t.kind {
         TermKind::Function { name, args } if args.is_empty() => {
             if let Some(mut v) = lookup(*name) {
