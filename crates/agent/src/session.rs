@@ -91,8 +91,8 @@ pub struct Config {
     /// grounded before the next step's history and now part they have the same
     /// instances; the atoms are numbered in another order (which changes the search),
     /// and a few atoms without rules (false) differ. [default true: medians 0.4-1.1 ms
-    /// lower on scenarios 3, 5 and 6 in two A/B series (5 and 9 runs), within noise on
-    /// 1, 2 and 4; see docs/PERFORMANCE.md, "Agent"]
+    /// lower on scenarios 3, 5 and 6 in two A/B series (5 and 9 runs), mixed on 1, 2
+    /// and 4 (0.7 ms lower to 0.7 ms higher); see docs/PERFORMANCE.md, "Agent"]
     pub ground_ahead: bool,
 }
 
