@@ -79,26 +79,20 @@ fn the_six_scenarios_incrementally() {
             &default,
             &format!("scenario {} (default)", i + 1),
         );
-        let ahead = Config {
-            ground_ahead: true,
-            ..config(true, 2)
-        };
-        let inc = run_builtin_with(i, &ahead).expect("incremental run grounding ahead");
-        same(
-            &one_shot,
-            &inc,
-            &format!("scenario {} (ground ahead)", i + 1),
-        );
-        let ahead = Config {
-            ground_ahead: true,
-            ..growing(2)
-        };
-        let inc = run_builtin_with(i, &ahead).expect("growing run grounding ahead");
-        same(
-            &one_shot,
-            &inc,
-            &format!("scenario {} (ground ahead, growing solver)", i + 1),
-        );
+        // The time steps grounded ahead, without the background start, with either
+        // solver.
+        for (what, base) in [("", config(true, 2)), (", growing solver", growing(2))] {
+            let ahead = Config {
+                ground_ahead: true,
+                ..base
+            };
+            let inc = run_builtin_with(i, &ahead).expect("incremental run grounding ahead");
+            same(
+                &one_shot,
+                &inc,
+                &format!("scenario {} (ground ahead{what})", i + 1),
+            );
+        }
         for spare in [0, 2] {
             let inc = run_builtin_with(i, &config(true, spare)).expect("incremental run");
             same(
