@@ -71,8 +71,7 @@ impl Grounder {
         let show_all = !self.show_nothing && self.show_sigs.is_empty();
         for p in self.domains.indices() {
             let sig = self.domains[p].sig;
-            let internal = symbols.str(sig.name).starts_with('#');
-            let shown = !internal && (show_all || self.show_sigs.contains(&sig));
+            let shown = !internal(sig, symbols) && (show_all || self.show_sigs.contains(&sig));
             if !shown {
                 continue;
             }
@@ -102,9 +101,7 @@ impl Grounder {
         if self.config.emit_all_facts {
             for p in self.domains.indices() {
                 let d = &self.domains[p];
-                // Internal predicates (`#…`, e.g. the part predicates of
-                // `crate::instances`) are not the program's facts.
-                if symbols.str(d.sig.name).starts_with('#') {
+                if internal(d.sig, symbols) {
                     continue;
                 }
                 for pos in starts[p]..d.len() {
@@ -137,4 +134,11 @@ impl Grounder {
             self.emitter.program.atom_names = names;
         }
     }
+}
+
+/// Whether `sig` is one of the grounder's own predicates (a name with `#`, which no
+/// program can write: aggregates' and conditions' helpers, the part predicates of
+/// [`crate::instances`]). They are never shown, and their facts are not the program's.
+fn internal(sig: Sig, symbols: &SymbolTable) -> bool {
+    symbols.str(sig.name).starts_with('#')
 }
