@@ -115,12 +115,11 @@ pub fn decide(
     .map_err(|e| format!("reasoning at step {k}: {e}"))?;
     let solve = t1.elapsed();
     let stats = StepStats {
-        wait: Duration::ZERO,
-        ahead: Duration::ZERO,
         ground,
         solve,
         atoms: ctl.program().atom_count,
         rules: ctl.program().rules.len(),
+        ..StepStats::default()
     };
     Ok(read(&ctl, knowledge, best, stats, k))
 }

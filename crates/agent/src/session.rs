@@ -581,12 +581,12 @@ impl Session {
             })
             .map_err(err)?;
         let stats = StepStats {
-            wait: std::time::Duration::ZERO,
             ahead: std::mem::take(&mut self.ahead),
             ground,
             solve: t1.elapsed(),
             atoms: self.ctl.program().atom_count,
             rules: self.ctl.live_rules(),
+            ..StepStats::default()
         };
         Ok(reason::read(&self.ctl, knowledge, best, stats, k))
     }
