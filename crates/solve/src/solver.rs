@@ -16,7 +16,7 @@ use aspire_program::{Atom, AtomLit, ExternalValue, GroundProgram};
 use crate::config::{EnumMode, OptMode, Projection, SolveConfig};
 use crate::model::{Model, ModelKind, SolveSummary};
 use crate::objective::Objective;
-use crate::translate::{BodyDesc, BodyKey};
+use crate::translate::{BodyDesc, WeightKey};
 
 /// The state of an atom with respect to its definition.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -120,7 +120,12 @@ pub struct Solver {
     pub(crate) step_scc: Vec<u32>,
     /// Bodies of the rules of each atom.
     pub(crate) supports: Vec<Vec<(Lit, BodyDesc)>>,
-    pub(crate) bodies: HashMap<BodyKey, Lit>,
+    /// The variable of each conjunction of two or more literals, by its sorted literals.
+    pub(crate) bodies: HashMap<Box<[Lit]>, Lit>,
+    /// The variable of each weight body.
+    pub(crate) weight_bodies: HashMap<WeightKey, Lit>,
+    /// A buffer for the literals of one body or clause at a time (`translate.rs`).
+    pub(crate) body_buf: Vec<Lit>,
     pub(crate) num_bodies: usize,
     pub(crate) ufs_atoms: usize,
     pub(crate) ufs_props: Vec<PropId>,
@@ -176,6 +181,8 @@ impl Solver {
             step_scc: Vec::new(),
             supports: vec![Vec::new()],
             bodies: HashMap::new(),
+            weight_bodies: HashMap::new(),
+            body_buf: Vec::new(),
             num_bodies: 0,
             ufs_atoms: 0,
             ufs_props: Vec::new(),

@@ -47,19 +47,14 @@ pub(crate) enum BodyDesc {
     Weight(i64, Vec<(Lit, i64, Option<Atom>)>),
 }
 
-/// A body key for sharing: the sorted solver literals (and the bound of weight bodies).
-#[derive(Clone, Debug, PartialEq, Eq, Hash)]
-pub(crate) enum BodyKey {
-    Normal(Vec<Lit>),
-    Weight(i64, Vec<(Lit, i64)>),
-}
+/// The key under which a weight body is shared: its bound and `(literal, weight)`s (a
+/// conjunction's key is its sorted solver literals).
+pub(crate) type WeightKey = (i64, Vec<(Lit, i64)>);
 
 /// A rule after body translation: its head, kind and body literal.
 struct Translated {
     /// The index of the rule in its program.
     rule: usize,
-    kind: HeadKind,
-    head: Vec<Atom>,
     body: Lit,
     desc: BodyDesc,
     /// Solver literals of a normal body (for shifting).
@@ -84,31 +79,48 @@ impl Solver {
     }
 
     /// Builds the body literal of a conjunction; `None` if the body is false at the root.
-    fn normal_body(&mut self, lits: &[AtomLit]) -> Option<(Lit, Vec<Lit>, BodyDesc)> {
-        let mut ls = Vec::with_capacity(lits.len());
-        let mut pos = Vec::with_capacity(lits.len());
+    /// With `pos`, the body's structure lists its positive atoms (the unfounded-set and
+    /// minimality checks read it; elsewhere it stays empty, as nothing reads it); with
+    /// `keep`, the body's sorted solver literals come back too (for shifting).
+    fn normal_body(
+        &mut self,
+        lits: &[AtomLit],
+        pos: bool,
+        keep: bool,
+    ) -> Option<(Lit, Option<Vec<Lit>>, BodyDesc)> {
+        // The literals are gathered in a buffer kept by the solver: most bodies are
+        // looked up (or are a single literal) and need no vector of their own.
+        let mut ls = std::mem::take(&mut self.body_buf);
+        ls.clear();
+        let mut atoms = Vec::new();
         for &l in lits {
             let sl = self.lit(l);
             match self.sat.root_value(sl) {
-                Value::False => return None,
+                Value::False => {
+                    self.body_buf = ls;
+                    return None;
+                }
                 Value::True if !l.is_positive() || self.droppable_true(l) => continue,
                 _ => {}
             }
             ls.push(sl);
-            if l.is_positive() {
-                pos.push(l.atom());
+            if pos && l.is_positive() {
+                atoms.push(l.atom());
             }
         }
         ls.sort_unstable();
         ls.dedup();
         if ls.windows(2).any(|w| w[0] == !w[1]) {
+            self.body_buf = ls;
             return None;
         }
-        pos.sort_unstable();
-        pos.dedup();
-        let desc = BodyDesc::Normal(pos);
+        atoms.sort_unstable();
+        atoms.dedup();
+        let desc = BodyDesc::Normal(atoms);
         let lit = self.conjunction(&ls);
-        Some((lit, ls, desc))
+        let kept = keep.then(|| ls.clone());
+        self.body_buf = ls;
+        Some((lit, kept, desc))
     }
 
     /// A fresh variable for a body; bodies are decided true first (clasp's default sign
@@ -133,8 +145,7 @@ impl Solver {
             0 => self.true_lit,
             1 => ls[0],
             _ => {
-                let key = BodyKey::Normal(ls.to_vec());
-                if let Some(&b) = self.bodies.get(&key) {
+                if let Some(&b) = self.bodies.get(ls) {
                     return b;
                 }
                 let b = self.new_body_var();
@@ -146,7 +157,7 @@ impl Solver {
                     back.push(!l);
                 }
                 self.sat.add_clause(&back);
-                self.bodies.insert(key, b);
+                self.bodies.insert(ls.into(), b);
                 self.num_bodies += 1;
                 b
             }
@@ -183,16 +194,16 @@ impl Solver {
         if total < bound {
             return None;
         }
-        let key = BodyKey::Weight(bound, terms.iter().map(|t| (t.0, t.1)).collect());
+        let key = (bound, terms.iter().map(|t| (t.0, t.1)).collect());
         let desc = BodyDesc::Weight(bound, terms.clone());
-        if let Some(&b) = self.bodies.get(&key) {
+        if let Some(&b) = self.weight_bodies.get(&key) {
             return Some((b, desc));
         }
         let b = self.new_body_var();
         let wl: Vec<(Lit, i64)> = terms.iter().map(|t| (t.0, t.1)).collect();
         self.sat
             .add_weight_constraint(&wl, bound, Reification::Equivalent(b));
-        self.bodies.insert(key, b);
+        self.weight_bodies.insert(key, b);
         self.num_bodies += 1;
         Some((b, desc))
     }
@@ -332,8 +343,18 @@ impl Solver {
         self.step_scc = scc.clone();
         // Equivalences, then a variable for every other atom.
         let defined_by = self.substitute_atoms(p, old, &scc);
+        // The variables of the other atoms, made at once (in atom order, as one at a
+        // time would: the core grows its per-variable tables once).
+        let missing = (1..=n as usize)
+            .filter(|&a| self.atom_lit[a] == Lit::UNDEF)
+            .count();
+        let mut next = self.sat.num_vars();
+        self.sat.reserve_vars(next + missing);
         for a in 1..=n as usize {
-            self.ensure_atom_var(a);
+            if self.atom_lit[a] == Lit::UNDEF {
+                self.atom_lit[a] = aspire_cdcl::Var::new(next as u32).pos();
+                next += 1;
+            }
         }
         // Translate the rules.
         let mut translated: Vec<Translated> = Vec::with_capacity(p.rules.len());
@@ -345,9 +366,15 @@ impl Solver {
                 self.add_constraint(&r.body);
                 continue;
             }
+            // What the checks read of a body: the unfounded-set check the positive atoms
+            // of the supports of atoms on a positive cycle (of this step; of any step in
+            // a growing solver), the minimality check those of disjunctions, which are
+            // also shifted (from the body's literals).
+            let multi = r.kind == HeadKind::Disjunctive && r.head.len() > 1;
+            let pos = growing || multi || r.head.iter().any(|h| scc[h.get() as usize] != NONE);
             let (body, desc, normal) = match &r.body {
-                Body::Normal(ls) => match self.normal_body(ls) {
-                    Some((b, n, d)) => (b, d, Some(n)),
+                Body::Normal(ls) => match self.normal_body(ls, pos, multi) {
+                    Some((b, n, d)) => (b, d, n),
                     None => continue,
                 },
                 Body::Weight { bound, lits } => match self.weight_body(*bound, lits) {
@@ -357,8 +384,6 @@ impl Solver {
             };
             translated.push(Translated {
                 rule: i,
-                kind: r.kind,
-                head: r.head.clone(),
                 body,
                 desc,
                 normal,
@@ -366,16 +391,17 @@ impl Solver {
         }
         let mut non_hcf = Vec::new();
         for t in translated {
-            match t.kind {
+            let r = &p.rules[t.rule];
+            match r.kind {
                 HeadKind::Choice => {
-                    for &h in &t.head {
+                    for &h in &r.head {
                         if self.supports_head(p, t.rule, h) {
                             self.supports[h.get() as usize].push((t.body, t.desc.clone()));
                         }
                     }
                 }
-                HeadKind::Disjunctive if t.head.len() == 1 => {
-                    let h = t.head[0];
+                HeadKind::Disjunctive if r.head.len() == 1 => {
+                    let h = r.head[0];
                     let hl = self.atom_lit[h.get() as usize];
                     self.sat.add_clause(&[!t.body, hl]);
                     if self.supports_head(p, t.rule, h) {
@@ -383,7 +409,7 @@ impl Solver {
                     }
                 }
                 HeadKind::Disjunctive => {
-                    let mut head = t.head.clone();
+                    let mut head = r.head.clone();
                     head.sort_unstable();
                     head.dedup();
                     let hcf = {
@@ -568,7 +594,7 @@ impl Solver {
                     self.ensure_atom_var(l.atom().get() as usize);
                 }
                 let body = match &r.body {
-                    Body::Normal(ls) => self.normal_body(ls).map(|(b, _, _)| b),
+                    Body::Normal(ls) => self.normal_body(ls, false, false).map(|(b, _, _)| b),
                     Body::Weight { bound, lits } => self.weight_body(*bound, lits).map(|(b, _)| b),
                 };
                 self.atom_lit[x] = body.unwrap_or(!self.true_lit);
@@ -587,12 +613,12 @@ impl Solver {
     }
 
     pub(crate) fn add_support_clause(&mut self, a: usize) {
-        let l = self.atom_lit[a];
-        let mut c = vec![!l];
-        for (b, _) in &self.supports[a] {
-            c.push(*b);
-        }
+        let mut c = std::mem::take(&mut self.body_buf);
+        c.clear();
+        c.push(!self.atom_lit[a]);
+        c.extend(self.supports[a].iter().map(|(b, _)| *b));
         self.sat.add_clause(&c);
+        self.body_buf = c;
     }
 
     /// Releases an external atom: from now on it needs support like any atom.
