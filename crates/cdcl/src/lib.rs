@@ -65,5 +65,5 @@ pub use propagator::{
     Context, PRIORITY_DEFAULT, PRIORITY_HIGH, PRIORITY_UNFOUNDED, PropId, Propagator,
 };
 pub use rng::Rng;
-pub use solver::{Reification, SolveResult, Solver};
+pub use solver::{Reification, SolveResult, Solver, Spare};
 pub use stats::Stats;

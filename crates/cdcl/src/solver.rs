@@ -126,6 +126,39 @@ pub struct Solver {
     pub(crate) deadline: Option<Instant>,
     pub(crate) time_limit: Option<Duration>,
     pub(crate) conflicts_at_start: u64,
+    /// Memory of an earlier solver for the per-literal lists of new variables.
+    pub(crate) spare: Spare,
+}
+
+/// The memory of a solver worth keeping for the next one ([`Solver::into_spare`],
+/// [`Solver::with_spare`]): its per-literal lists, emptied, and its clause arena's
+/// words, cleared. A caller that builds a solver for a slightly larger program at
+/// every step (the engine's cumulative sessions) thus grows each list once in the
+/// session instead of once per build; nothing of the old solver's content survives.
+#[derive(Debug, Default)]
+pub struct Spare {
+    watches: Vec<Vec<crate::watch::Watch>>,
+    bins: Vec<Vec<Lit>>,
+    prop_watches: Vec<Vec<(u16, u32)>>,
+    words: Vec<Lit>,
+}
+
+/// Appends lists to `lists` until it has `n`, empty ones of `spare` first.
+fn refill<T>(lists: &mut Vec<Vec<T>>, spare: &mut Vec<Vec<T>>, n: usize) {
+    while lists.len() < n {
+        lists.push(spare.pop().unwrap_or_default());
+    }
+}
+
+/// Empties every list of `lists` into `spare` (their memory stays).
+fn salvage<T>(lists: Vec<Vec<T>>, spare: &mut Vec<Vec<T>>) {
+    spare.reserve(lists.len());
+    for mut l in lists {
+        if l.capacity() > 0 {
+            l.clear();
+            spare.push(l);
+        }
+    }
 }
 
 impl std::fmt::Debug for Solver {
@@ -194,7 +227,31 @@ impl Solver {
             deadline: None,
             time_limit: None,
             conflicts_at_start: 0,
+            spare: Spare::default(),
         }
+    }
+
+    /// An empty solver that takes its memory from `spare` (see [`Spare`]).
+    pub fn with_spare(config: Config, mut spare: Spare) -> Solver {
+        let mut s = Solver::new(config);
+        spare.words.clear();
+        s.arena.words = std::mem::take(&mut spare.words);
+        s.spare = spare;
+        s
+    }
+
+    /// The solver's memory for the next one, its content dropped.
+    pub fn into_spare(self) -> Spare {
+        let mut spare = self.spare;
+        salvage(self.watches, &mut spare.watches);
+        salvage(self.bins, &mut spare.bins);
+        salvage(self.prop_watches, &mut spare.prop_watches);
+        let mut words = self.arena.words;
+        words.clear();
+        if words.capacity() > spare.words.capacity() {
+            spare.words = words;
+        }
+        spare
     }
 
     /// The options.
@@ -291,9 +348,9 @@ impl Solver {
     fn grow(&mut self, n: usize) {
         let old = self.num_vars();
         self.assign.grow(n);
-        self.watches.resize(2 * n, Vec::new());
-        self.bins.resize(2 * n, Vec::new());
-        self.prop_watches.resize(2 * n, Vec::new());
+        refill(&mut self.watches, &mut self.spare.watches, 2 * n);
+        refill(&mut self.bins, &mut self.spare.bins, 2 * n);
+        refill(&mut self.prop_watches, &mut self.spare.prop_watches, 2 * n);
         self.weights.grow(n);
         self.heur.grow(n);
         self.seen.resize(n, 0);

@@ -120,6 +120,8 @@ pub struct Solver {
     pub(crate) step_scc: Vec<u32>,
     /// Bodies of the rules of each atom.
     pub(crate) supports: Vec<Vec<(Lit, BodyDesc)>>,
+    /// Empty lists for `supports` (from the solver this one renews).
+    pub(crate) spare_supports: Vec<Vec<(Lit, BodyDesc)>>,
     /// The variable of each conjunction of two or more literals, by its sorted literals.
     pub(crate) bodies: HashMap<Box<[Lit]>, Lit>,
     /// The variable of each weight body.
@@ -165,9 +167,37 @@ impl Solver {
         Ok(s)
     }
 
+    /// [`Solver::new`] in the memory of `old`, which is dropped (its per-literal and
+    /// per-atom lists and its tables are emptied and filled anew; nothing of its
+    /// content is kept). For a caller that builds a solver for a slightly larger
+    /// program at every step: the lists grow once, not at every build.
+    pub fn renew(
+        program: &GroundProgram,
+        config: &SolveConfig,
+        old: Solver,
+    ) -> Result<Solver, SolveError> {
+        let mut s = Solver::empty_with(config, old.sat.into_spare());
+        let mut supports = old.supports;
+        for l in &mut supports {
+            l.clear();
+        }
+        supports.extend(old.spare_supports);
+        s.spare_supports = supports;
+        let mut bodies = old.bodies;
+        bodies.clear();
+        s.bodies = bodies;
+        s.translate(program)?;
+        Ok(s)
+    }
+
     /// A solver without atoms.
     pub(crate) fn empty(config: &SolveConfig) -> Solver {
-        let mut sat = aspire_cdcl::Solver::new(config.cdcl.clone());
+        Solver::empty_with(config, aspire_cdcl::Spare::default())
+    }
+
+    /// A solver without atoms, in memory of an earlier one.
+    fn empty_with(config: &SolveConfig, spare: aspire_cdcl::Spare) -> Solver {
+        let mut sat = aspire_cdcl::Solver::with_spare(config.cdcl.clone(), spare);
         let t = sat.new_var();
         sat.add_clause(&[t.pos()]);
         Solver {
@@ -180,6 +210,7 @@ impl Solver {
             substituted: vec![false],
             step_scc: Vec::new(),
             supports: vec![Vec::new()],
+            spare_supports: Vec::new(),
             bodies: HashMap::new(),
             weight_bodies: HashMap::new(),
             body_buf: Vec::new(),

@@ -221,7 +221,9 @@ impl Solver {
             self.atom_lit.resize(len, Lit::UNDEF);
             self.atom_state.resize(len, AtomState::Open);
             self.fact.resize(len, false);
-            self.supports.resize_with(len, Vec::new);
+            let spare = &mut self.spare_supports;
+            self.supports
+                .resize_with(len, || spare.pop().unwrap_or_default());
         }
         // Externals (`external.rs`): an atom that a rule of this step can support is
         // not external; a release is final.
