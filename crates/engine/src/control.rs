@@ -72,6 +72,9 @@ pub enum Error {
     Ground,
     /// The ground program is not acceptable to the solver.
     Solve(String),
+    /// The session's solving half is lent out ([`Control::lend_solver`]): solving and
+    /// changing externals wait until it is back.
+    Lent,
 }
 
 impl fmt::Display for Error {
@@ -80,6 +83,7 @@ impl fmt::Display for Error {
             Error::Parse => f.write_str("parsing failed"),
             Error::Ground => f.write_str("grounding stopped because of errors"),
             Error::Solve(m) => write!(f, "solving failed: {m}"),
+            Error::Lent => f.write_str("the session's solver is lent out"),
         }
     }
 }
@@ -112,6 +116,11 @@ pub struct Control {
     const_decls: Vec<(String, String, bool)>,
     /// Cumulative multi-shot mode (see [`crate::cumulative`]), when on.
     pub(crate) cumulative: Option<crate::cumulative::Cumulative>,
+    /// Whether the solving half (`cumulative` and `solver`) is lent out.
+    pub(crate) lent: bool,
+    /// Grounding steps made while the solving half was lent, not yet part of the
+    /// program ([`Control::absorb`]).
+    pub(crate) held: Vec<GroundProgram>,
 }
 
 impl fmt::Debug for Control {
@@ -153,6 +162,8 @@ impl Control {
             const_decls: Vec::new(),
             time_limit: None,
             cumulative: None,
+            lent: false,
+            held: Vec::new(),
         }
     }
 
@@ -220,7 +231,8 @@ impl Control {
         self.diagnostics.has_errors()
     }
 
-    /// Everything grounded so far.
+    /// Everything grounded so far; in cumulative mode without the rules, which the
+    /// session keeps in its live program (see [`Control::live_rules`]).
     pub fn program(&self) -> &GroundProgram {
         &self.program
     }
@@ -368,12 +380,37 @@ impl Control {
 
     /// Grounds the given program parts (with their parameters) of everything loaded so
     /// far; the result is the increment of this call.
+    ///
+    /// While the solving half is lent ([`Control::lend_solver`]), the increment is held
+    /// back: the program, the atoms by symbol and the solver's program take it in at
+    /// [`Control::absorb`] (or the next call that grounds, solves or sets an external).
     pub fn ground_parts(&mut self, parts: &[Part]) -> Result<&GroundProgram, Error> {
         self.feed()?;
         let delta = self
             .grounder
             .ground(parts, &mut self.symbols, &mut self.diagnostics)
             .map_err(|_| Error::Ground)?;
+        if self.lent {
+            self.held.push(delta);
+            return Ok(self.held.last().expect("just pushed"));
+        }
+        self.absorb();
+        self.take_in(delta)
+    }
+
+    /// Takes in the grounding steps made while the solving half was lent (see
+    /// [`Control::lend_solver`]); nothing to do otherwise, or while it is still lent.
+    pub fn absorb(&mut self) {
+        if self.lent {
+            return;
+        }
+        for delta in std::mem::take(&mut self.held) {
+            let _ = self.take_in(delta);
+        }
+    }
+
+    /// Makes a grounding step part of the session.
+    fn take_in(&mut self, delta: GroundProgram) -> Result<&GroundProgram, Error> {
         for &(a, s) in &delta.atom_names {
             self.atom_index.insert(s, a);
         }
@@ -390,8 +427,9 @@ impl Control {
             return Ok(&self.program);
         }
         if let Some(c) = &mut self.cumulative {
-            // The session copies what it keeps live; the program takes the delta.
-            c.append(&delta);
+            // The session keeps the rules live; the program takes the rest.
+            let mut delta = delta;
+            c.append(&mut delta);
             append_owned(&mut self.program, delta);
         } else {
             append(&mut self.program, &delta);
@@ -403,15 +441,12 @@ impl Control {
     /// Adds a ground program directly (aspif input): it bypasses the grounder and is
     /// handed to the solver at the next solve call.
     pub fn add_ground(&mut self, program: GroundProgram) {
-        for &(a, s) in &program.atom_names {
-            self.atom_index.insert(s, a);
+        if self.lent {
+            self.held.push(program);
+            return;
         }
-        append(&mut self.program, &program);
-        if let Some(c) = &mut self.cumulative {
-            c.append(&program);
-        } else {
-            append(&mut self.pending, &program);
-        }
+        self.absorb();
+        let _ = self.take_in(program);
     }
 
     pub(crate) fn pending_ref(&self) -> &GroundProgram {

@@ -131,8 +131,9 @@ impl Cumulative {
         self.live.atom_count = self.live.atom_count.max(atom_count);
     }
 
-    /// Adds a grounding step (its rules for released atoms are dropped at once).
-    pub(crate) fn append(&mut self, delta: &GroundProgram) {
+    /// Adds a grounding step (its rules for released atoms are dropped at once), taking
+    /// its rules: the session's program keeps everything else of it.
+    pub(crate) fn append(&mut self, delta: &mut GroundProgram) {
         self.grow(delta.atom_count);
         // Only a growing solver takes the step as it is (without the pruned rules); a
         // plain one is built from `live`.
@@ -160,8 +161,8 @@ impl Cumulative {
                 st.externals.push(*e);
             }
         }
-        for r in &delta.rules {
-            if let Some(r) = self.without_released(r) {
+        for r in std::mem::take(&mut delta.rules) {
+            if let Some(r) = self.without_released_owned(r) {
                 for &h in &r.head {
                     self.rules_of[h.get() as usize] += 1;
                 }
@@ -193,6 +194,18 @@ impl Cumulative {
             .heuristics
             .extend(delta.heuristics.iter().cloned());
         self.live.edges.extend(delta.edges.iter().cloned());
+    }
+
+    /// [`Cumulative::without_released`] of a rule of one's own (moved when it has no
+    /// released atom, as most have).
+    fn without_released_owned(&self, r: Rule) -> Option<Rule> {
+        let released = |a: Atom| self.is_released(a);
+        if r.head.iter().any(|&h| released(h))
+            || r.body.lits().any(|l| l.is_positive() && released(l.atom()))
+        {
+            return self.without_released(&r);
+        }
+        Some(r)
     }
 
     /// The rule with released atoms removed from its head, or `None` when it can never
@@ -410,8 +423,22 @@ impl Cumulative {
             self.growing = false;
         }
         self.synced = false;
-        *solver = Some(self.solver(config)?);
+        let old = solver.take();
+        *solver = Some(self.solver(config, old)?);
         Ok(())
+    }
+
+    /// [`Cumulative::sync`], then the solver with the time limit of each call.
+    pub(crate) fn synced<'s>(
+        &mut self,
+        solver: &'s mut Option<Solver>,
+        config: &aspire_solve::SolveConfig,
+        time_limit: Option<std::time::Duration>,
+    ) -> Result<&'s mut Solver, Error> {
+        self.sync(solver, config)?;
+        let s = solver.as_mut().expect("sync leaves a solver");
+        s.set_time_limit(time_limit);
+        Ok(s)
     }
 
     /// The current values of the externals, by atom.
@@ -428,11 +455,19 @@ impl Cumulative {
     /// A plain solver for the live program with the externals' current values: built
     /// from the live program with the rules of the values, after fact propagation (see
     /// the `simplify` and `facts` modules: rules over atoms that ended up without
-    /// rules, literals of atoms that became facts).
-    pub(crate) fn solver(&mut self, config: &aspire_solve::SolveConfig) -> Result<Solver, Error> {
+    /// rules, literals of atoms that became facts). A solver made before (`old`)
+    /// lends the new one its memory.
+    pub(crate) fn solver(
+        &mut self,
+        config: &aspire_solve::SolveConfig,
+        old: Option<Solver>,
+    ) -> Result<Solver, Error> {
         let start = std::time::Instant::now();
         let lent = self.lend();
-        let result = Solver::new(&lent.program, config);
+        let result = match old {
+            Some(old) => Solver::renew(&lent.program, config, old),
+            None => Solver::new(&lent.program, config),
+        };
         lent.give_back(&mut self.live);
         self.build_time = start.elapsed();
         result.map_err(|e| Error::Solve(e.to_string()))
@@ -470,6 +505,19 @@ impl Cumulative {
                 &external,
             );
         }
+        facts.sift();
+    }
+
+    /// The live rules that are not retired.
+    fn live_rules_owned(self) -> Vec<Rule> {
+        let retired = self.retired;
+        let mut r = 0;
+        let mut rules = self.live.rules;
+        rules.retain(|_| {
+            r += 1;
+            !retired.get(r - 1).copied().unwrap_or(false)
+        });
+        rules
     }
 
     /// The number of live rules (for statistics).
@@ -478,15 +526,47 @@ impl Cumulative {
     }
 }
 
+/// The solving half of a cumulative session, lent by [`Control::lend_solver`].
+#[derive(Debug)]
+pub struct LentSolver {
+    cumulative: Cumulative,
+    solver: Option<Solver>,
+    config: aspire_solve::SolveConfig,
+    time_limit: Option<std::time::Duration>,
+}
+
+impl LentSolver {
+    /// Solves the session's program as it was when lent (as [`Control::solve`] would
+    /// then), under `assumptions`; `on_model` sees each model and returns `false` to
+    /// stop.
+    pub fn solve(
+        &mut self,
+        assumptions: &[aspire_program::AtomLit],
+        on_model: &mut dyn FnMut(&aspire_solve::Model) -> bool,
+    ) -> Result<aspire_solve::SolveSummary, Error> {
+        let s = self
+            .cumulative
+            .synced(&mut self.solver, &self.config, self.time_limit)?;
+        Ok(s.solve(assumptions, on_model))
+    }
+}
+
 impl Control {
     /// Switches cumulative multi-shot mode on (see the module documentation): each solve
     /// call builds a fresh solver from the union of all grounding steps so far, minus the
     /// rules of released externals, with external atoms as switches. Call it before the
-    /// first `ground`.
+    /// first `ground`. Ignored while the solving half is lent ([`Control::lend_solver`]).
     pub fn set_cumulative(&mut self, on: bool) {
+        if self.lent {
+            return;
+        }
+        if let Some(c) = self.cumulative.take() {
+            // The program has its rules back (the pruned ones are gone for good).
+            self.program.rules = c.live_rules_owned();
+        }
         self.cumulative = on.then(|| {
             let mut c = Cumulative::default();
-            c.append(&self.program);
+            c.append(&mut self.program);
             c
         });
         self.solver = None;
@@ -500,6 +580,7 @@ impl Control {
     /// A later rule for it is still taken (the solver is rebuilt then). Returns `false`
     /// if the symbol is not such an external (outside cumulative mode: always).
     pub fn close_external(&mut self, atom: aspire_program::Symbol) -> bool {
+        self.absorb();
         let Some(a) = self.atom_of(atom) else {
             return false;
         };
@@ -509,7 +590,11 @@ impl Control {
     /// Chooses, in cumulative mode, between one growing solver for the session (on) and
     /// a plain solver built from the live program at every solve call (off, the
     /// default; see the module documentation). Call it after [`Control::set_cumulative`].
+    /// Ignored while the solving half is lent.
     pub fn set_growing_solver(&mut self, on: bool) {
+        if self.lent {
+            return;
+        }
         if let Some(c) = &mut self.cumulative {
             if on {
                 c.compact();
@@ -524,7 +609,48 @@ impl Control {
 
     /// Whether cumulative mode is on.
     pub fn is_cumulative(&self) -> bool {
-        self.cumulative.is_some()
+        self.cumulative.is_some() || self.lent
+    }
+
+    /// Lends the solving half of a cumulative session (the live program, the kept fact
+    /// propagation, the solver), so that the session can ground further parts — in
+    /// another thread, say — while the half solves the program as it is now. Until
+    /// [`Control::restore_solver`] the session solves nothing and changes no external
+    /// (`Error::Lent`), and what it grounds is held back, out of the program and of the
+    /// atoms by symbol; the models the half finds are read through the session once
+    /// the half is back (the held steps are not part of them until
+    /// [`Control::absorb`]). The AIA agent grounds a time step ahead this way while it
+    /// solves.
+    pub fn lend_solver(&mut self) -> Result<LentSolver, Error> {
+        if self.lent {
+            return Err(Error::Lent);
+        }
+        if self.options.cr_subset {
+            return Err(Error::Solve(
+                "cumulative mode does not support --cr-mode=subset".into(),
+            ));
+        }
+        self.absorb();
+        let Some(cumulative) = self.cumulative.take() else {
+            return Err(Error::Solve(
+                "only a cumulative session lends its solver".into(),
+            ));
+        };
+        self.lent = true;
+        Ok(LentSolver {
+            cumulative,
+            solver: self.solver.take(),
+            config: self.options.solve.clone(),
+            time_limit: self.time_limit,
+        })
+    }
+
+    /// Puts back the solving half lent by [`Control::lend_solver`] (with the solver it
+    /// built); the steps grounded meanwhile stay held until [`Control::absorb`].
+    pub fn restore_solver(&mut self, half: LentSolver) {
+        self.cumulative = Some(half.cumulative);
+        self.solver = half.solver;
+        self.lent = false;
     }
 
     /// Releases an external atom for good (by symbol): it is false from now on. In
@@ -605,7 +731,7 @@ mod tests {
     #[test]
     fn release_prunes_rules_that_need_the_atom() {
         let mut c = Cumulative::default();
-        c.append(&guarded());
+        c.append(&mut guarded());
         assert_eq!(c.live_rules(), 3);
         c.release(atom(2));
         // `1 :- 2.` is gone, `3 :- not 2.` stays, `2 ; 3 :- 1.` is `3 :- 1.`.
@@ -697,7 +823,7 @@ mod tests {
                     }
                 }
                 log.push(format!("append {:?} ext {:?}", st.rules, st.externals));
-                c.append(&st);
+                c.append(&mut st);
                 for _ in 0..rng.below(3) {
                     let a = atom(1 + rng.below(n as u64) as u32);
                     let v = [
@@ -740,7 +866,7 @@ mod tests {
     #[test]
     fn a_release_retires_rules_in_place_when_propagation_follows() {
         let mut c = Cumulative::default();
-        c.append(&guarded());
+        c.append(&mut guarded());
         // The first solver program builds the kept propagation.
         assert_eq!(
             normalised(solver_program(&mut c)),

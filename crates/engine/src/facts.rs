@@ -67,6 +67,11 @@ pub(crate) struct Facts {
     /// The atoms taken in so far (below it, an atom that is not external and has no
     /// rule is false).
     atoms: usize,
+    /// The rules that may reach a solver: those alive or derived in the kept layer at
+    /// the last [`Facts::sift`], and every rule taken in since, in increasing order. A
+    /// rule dead in the kept layer stays dead in every call's copy (the values only
+    /// add truths), so [`Facts::lend`] looks at these alone.
+    candidates: Vec<u32>,
     /// Whether something took a truth back since the last rebuild.
     stale: bool,
     /// How many times the kept layer was built from all live rules.
@@ -160,6 +165,7 @@ impl Facts {
             if !is_new(r) {
                 continue;
             }
+            self.candidates.push(r as u32);
             if let Body::Normal(ls) = &rule.body {
                 for &l in ls {
                     self.lists.body[lit_index(l)].push(r as u32);
@@ -185,6 +191,13 @@ impl Facts {
         let from = self.marks.alive.len();
         self.grow(atoms, rules.len());
         self.take(from, atoms, rules, &[]);
+    }
+
+    /// Drops from the candidates the rules the kept layer found dead.
+    pub(crate) fn sift(&mut self) {
+        let m = &self.marks;
+        self.candidates
+            .retain(|&r| m.alive[r as usize] || m.derived[r as usize]);
     }
 
     /// `atom` is external (declared, or given a value).
@@ -322,14 +335,16 @@ impl Facts {
         }
         p.unsupported_false(1..n);
         p.run();
-        // At most every live rule goes to the solver's program (room made once: the
+        // At most every candidate goes to the solver's program (room made once: the
         // vectors would otherwise be copied as they grow, at every call).
-        out.rules.reserve(live.rules.len() + extra.len());
-        let mut moved = Vec::with_capacity(live.rules.len());
-        for (r, rule) in live.rules.iter_mut().enumerate() {
+        out.rules.reserve(self.candidates.len() + extra.len());
+        let mut moved = Vec::with_capacity(self.candidates.len());
+        for &r in &self.candidates {
+            let r = r as usize;
             if retired.get(r).copied().unwrap_or(false) {
                 continue;
             }
+            let rule = &mut live.rules[r];
             match simplified(rule, r, rule.is_fact(), &m) {
                 Simplified::Same => {
                     moved.push((r as u32, out.rules.len() as u32));

@@ -19,4 +19,5 @@ pub use aspire_program::{
 };
 pub use aspire_solve::{Model, ModelKind, Satisfiability, SolveConfig, SolveSummary};
 pub use control::{Control, Error, Options};
+pub use cumulative::LentSolver;
 pub use loader::{InputKind, Loaded, Loader};

@@ -13,6 +13,10 @@ use aspire_solve::{Model, SolveSummary, Solver};
 impl Control {
     /// Makes the solver current with everything grounded so far.
     fn sync_solver(&mut self) -> Result<&mut Solver, Error> {
+        if self.lent {
+            return Err(Error::Lent);
+        }
+        self.absorb();
         if let Some(c) = &mut self.cumulative {
             // Cumulative mode: a fresh solver for the live program at every call.
             if self.options.cr_subset {
@@ -20,10 +24,7 @@ impl Control {
                     "cumulative mode does not support --cr-mode=subset".into(),
                 ));
             }
-            c.sync(&mut self.solver, &self.options.solve)?;
-            let s = self.solver.as_mut().expect("sync leaves a solver");
-            s.set_time_limit(self.time_limit);
-            return Ok(s);
+            return c.synced(&mut self.solver, &self.options.solve, self.time_limit);
         }
         let pending = std::mem::take(&mut self.pending);
         match &mut self.solver {
@@ -63,6 +64,10 @@ impl Control {
     /// Sets the truth value of an external atom (by symbol) for later solve calls.
     /// Returns `false` if the symbol is not a ground atom of the program.
     pub fn assign_external(&mut self, atom: Symbol, value: ExternalValue) -> Result<bool, Error> {
+        if self.lent {
+            return Err(Error::Lent);
+        }
+        self.absorb();
         let Some(a) = self.atom_of(atom) else {
             return Ok(false);
         };

@@ -13,11 +13,17 @@
 //! must agree as well. A third setting leaves one predicate undeclared, so that normal
 //! atoms get rules in several steps; it compares the growing solver with a plain one
 //! built at every call.
+//!
+//! A third session solves as the AIA agent does: from its second step on, it lends
+//! its solving half (`Control::lend_solver`), grounds the step while the half is out
+//! (held back), checks that the half still solves the program of the step before and
+//! that the session refuses to solve or set externals meanwhile, and takes the step
+//! in when the half is back.
 
 mod support;
 
-use aspire_engine::{Control, ExternalValue, Symbol};
-use support::{Rng, all_models, answers, part};
+use aspire_engine::{Control, Error, ExternalValue, Symbol};
+use support::{Rng, all_models, answers, answers_of, part};
 
 const PREDS: [&str; 3] = ["p", "q", "r"];
 
@@ -133,7 +139,11 @@ fn run(seed: u64, kind: Kind) -> (u32, u32) {
     } else {
         OPEN
     };
-    let mut ctls = [Control::new(all_models()), Control::new(all_models())];
+    let mut ctls = [
+        Control::new(all_models()),
+        Control::new(all_models()),
+        Control::new(all_models()),
+    ];
     for (c, ctl) in ctls.iter_mut().enumerate() {
         ctl.set_cumulative(true);
         ctl.set_growing_solver(c == 0);
@@ -145,6 +155,8 @@ fn run(seed: u64, kind: Kind) -> (u32, u32) {
     let mut guards: Vec<ExternalValue> = Vec::new();
     let steps = 1 + rng.below(5) as usize;
     let mut solves = 0;
+    // The plain session's answer sets at the step before.
+    let mut before: Option<Vec<String>> = None;
     for i in 0..steps {
         let mut text = format!("#program s{i}.\n#external g({i}).\n");
         for _ in 0..1 + rng.below(3) {
@@ -153,10 +165,37 @@ fn run(seed: u64, kind: Kind) -> (u32, u32) {
             text.push('\n');
             statements.push(s);
         }
+        let mut half = before
+            .is_some()
+            .then(|| ctls[2].lend_solver().expect("lends"));
         for ctl in &mut ctls {
             ctl.add_text(&format!("s{i}.lp"), &text);
             let p = part(ctl, &format!("s{i}"), Vec::new());
             ctl.ground_parts(&[p]).expect("the step grounds");
+        }
+        if let Some(mut h) = half.take() {
+            let ctl = &mut ctls[2];
+            assert_eq!(ctl.solve(&[], &mut |_, _| true).err(), Some(Error::Lent));
+            let g = guard(ctl, i);
+            assert_eq!(
+                ctl.assign_external(g, ExternalValue::True).err(),
+                Some(Error::Lent)
+            );
+            let mut models = Vec::new();
+            h.solve(&[], &mut |m| {
+                models.push(m.clone());
+                true
+            })
+            .expect("the lent half solves");
+            ctl.restore_solver(h);
+            assert_eq!(
+                Some(answers_of(ctl, &models)),
+                before,
+                "lent: seed {seed}, step {i} ({kind:?}), the program before the step"
+            );
+            if rng.below(2) == 0 {
+                ctl.absorb();
+            }
         }
         guards.push(ExternalValue::False);
         // The new guard on, some old ones to another value.
@@ -196,6 +235,7 @@ fn run(seed: u64, kind: Kind) -> (u32, u32) {
         }
         let got = answers(&mut ctls[0]);
         let plain = answers(&mut ctls[1]);
+        let lent = answers(&mut ctls[2]);
         let want = if kind.closed {
             plain.clone()
         } else {
@@ -203,7 +243,7 @@ fn run(seed: u64, kind: Kind) -> (u32, u32) {
         };
         // The growing solver, and the plain one (its fact propagation kept from call
         // to call), against the reference.
-        for (what, answer) in [("growing", &got), ("plain", &plain)] {
+        for (what, answer) in [("growing", &got), ("plain", &plain), ("lent", &lent)] {
             assert_eq!(
                 answer,
                 &want,
@@ -211,6 +251,7 @@ fn run(seed: u64, kind: Kind) -> (u32, u32) {
                 statements.join("\n")
             );
         }
+        before = Some(plain);
         // A second call without changes sees the same answer sets.
         if rng.below(4) == 0 {
             assert_eq!(answers(&mut ctls[0]), got, "seed {seed}, step {i}, again");

@@ -3,7 +3,7 @@
 //! comparable form.
 #![allow(dead_code)]
 
-use aspire_engine::{Control, Options, Part, Symbol};
+use aspire_engine::{Control, Model, Options, Part, Symbol};
 
 /// A small deterministic generator (xorshift64*).
 pub struct Rng(pub u64);
@@ -26,9 +26,21 @@ impl Rng {
 /// The optimal answer sets of `ctl`, each as its sorted shown atoms and its non-zero
 /// `(priority, cost)` pairs, sorted.
 pub fn answers(ctl: &mut Control) -> Vec<String> {
+    let mut models = Vec::new();
+    ctl.solve(&[], &mut |_, m| {
+        models.push(m.clone());
+        true
+    })
+    .expect("solves");
+    answers_of(ctl, &models)
+}
+
+/// [`answers`] of the models a solve call of `ctl` (or of its lent solving half)
+/// reported.
+pub fn answers_of(ctl: &Control, models: &[Model]) -> Vec<String> {
     let mut out: Vec<(Vec<i64>, String)> = Vec::new();
-    ctl.solve(&[], &mut |c, m| {
-        let mut v = c.shown_strings(m);
+    for m in models {
+        let mut v = ctl.shown_strings(m);
         v.sort();
         // A level whose weak constraints ground away in one mode but not in the other
         // shows up as a cost 0: compare the non-zero (priority, cost) pairs.
@@ -40,9 +52,7 @@ pub fn answers(ctl: &mut Control) -> Vec<String> {
             .flat_map(|(&p, &c)| [i64::from(p), c])
             .collect();
         out.push((costs, v.join(" ")));
-        true
-    })
-    .expect("solves");
+    }
     // optN reports improving models before the optimal ones.
     if let Some(best) = out.iter().map(|o| o.0.clone()).min() {
         out.retain(|o| o.0 == best);
