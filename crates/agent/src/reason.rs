@@ -42,12 +42,13 @@ pub struct Decision {
 /// Per-step measurements (`--stats`).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct StepStats {
-    /// Time the call waited for work begun in the background before it (the session's
-    /// first step, the time step grounded ahead; see `session::Config`), spent before
-    /// the call's own grounding.
+    /// Time the call waited for the second thread (see `session::Config`): for work
+    /// begun before it (the session's first grounding, taking in the time step
+    /// grounded ahead), and for the time step it grounds while this call solves.
     pub wait: Duration,
-    /// Time a second thread spent on work for this call before it (not part of the
-    /// call's latency: it ran while the robot acted and observed).
+    /// Time the second thread spent on work for this call (not part of the call's
+    /// latency but for the wait: it ran while the robot acted and observed, or while
+    /// this call solved).
     pub ahead: Duration,
     /// Grounding time.
     pub ground: Duration,

@@ -31,9 +31,11 @@
 //! sets are optimal, the two reasoners may break the tie differently; each is
 //! deterministic).
 //!
-//! Once a step is decided, a second thread grounds the time step the next one adds
-//! ([`Config::ground_ahead`]) while the robot acts and observes. A call that has to
-//! wait for a second thread counts the wait in its latency ([`StepStats::latency`]).
+//! Once a step is grounded, the second thread grounds the time step the next one adds
+//! while the session's solving half (`Control::lend_solver`) solves this one, and takes
+//! it into the session's program while the robot acts and observes
+//! ([`Config::ground_ahead`]). A call that has to wait for the second thread counts the
+//! wait in its latency ([`StepStats::latency`]).
 //!
 //! When the mind cannot be split (a domain whose laws the split does not handle), the
 //! agent reasons one-shot at every step ([`crate::reason::decide`]).
@@ -83,16 +85,22 @@ pub struct Config {
     /// "Agent"]
     pub background_start: bool,
     /// In incremental mode, ground the next step's new time step (`step(t)` for the
-    /// horizon of step k+1) in a second thread as soon as step k is decided, while the
-    /// robot acts and observes; the next call waits for it if it is not done
-    /// ([`StepStats::wait`](crate::reason::StepStats)). The time step's rules read the
-    /// history only at their own times, past every recorded step, and no atom of the
-    /// now part that is not external (the split's invariants, `crate::parts`), so
-    /// grounded before the next step's history and now part they have the same
-    /// instances; the atoms are numbered in another order (which changes the search),
-    /// and a few atoms without rules (false) differ. [default true: medians 0.4-1.1 ms
-    /// lower on scenarios 3, 5 and 6 in two A/B series (5 and 9 runs), mixed on 1, 2
-    /// and 4 (0.7 ms lower to 0.7 ms higher); see docs/PERFORMANCE.md, "Agent"]
+    /// horizon of step k+1) in a second thread while step k solves (its solving half
+    /// lent, `aspire_engine::Control::lend_solver`); the call waits for the thread
+    /// after its search if the grounding is not done
+    /// ([`StepStats::wait`](crate::reason::StepStats)), and the thread takes the step
+    /// into the session's program while the robot acts (the next call waits for that
+    /// too). The time step's rules read the history only at their own times, past
+    /// every recorded step, and no atom of the now part that is not external (the
+    /// split's invariants, `crate::parts`), so grounded before the next step's history
+    /// and now part they have the same instances; the atoms are numbered in another
+    /// order (which changes the search), and a few atoms without rules (false)
+    /// differ. [default true: with the time step grounded while the robot acted
+    /// (session 8), medians 0.4-1.1 ms lower on scenarios 3, 5 and 6 and mixed on 1,
+    /// 2 and 4, the wait 0-0.8 ms per step in quiet runs and 1-2 ms in busy ones;
+    /// grounded while the step solves, the wait is 0.01 ms and the medians are
+    /// 0.6-2.0 ms lower than without grounding ahead on every scenario (15
+    /// interleaved runs, session 9); see docs/PERFORMANCE.md, "Agent"]
     pub ground_ahead: bool,
 }
 
@@ -167,17 +175,12 @@ impl Reasoner {
         k: u32,
         max_len: u32,
     ) -> Result<Decision, String> {
-        let Some(split) = &self.split else {
+        let Some(split) = self.split.clone() else {
             return reason::decide(knowledge, history, k, max_len);
         };
         let waited = Instant::now();
-        if std::mem::take(&mut self.background) {
-            let session = self
-                .worker
-                .as_ref()
-                .and_then(Worker::result)
-                .ok_or_else(|| format!("reasoning at step {k}: the session's thread failed"))??;
-            self.session = Some(session);
+        if self.background {
+            self.session = Some(self.joined(k)?);
         }
         let wait = waited.elapsed();
         let needed = history.activities.len() as u32 + 1;
@@ -189,7 +192,7 @@ impl Reasoner {
                 self.config.ground_ahead,
             );
             if self.config.background_start {
-                let split = Arc::clone(split);
+                let split = Arc::clone(&split);
                 let past = history.clone();
                 let exogenous = knowledge.exogenous_actions.clone();
                 self.run_in_background(Box::new(move || {
@@ -206,29 +209,80 @@ impl Reasoner {
                 decision.stats.wait = wait;
                 return Ok(decision);
             }
-            self.session = Some(Session::new(split, max_len, max_name, growing));
+            self.session = Some(Session::new(&split, max_len, max_name, growing));
         }
         let session = self.session.as_mut().expect("the session was just made");
-        let mut decision = session.decide(knowledge, history, k)?;
-        decision.stats.wait = wait;
-        // Ahead only when the run goes on in this session: not after `finish` (or no
-        // intention), not when a `start` needs more names than the session has.
-        let goes_on = decision.intended.as_deref().is_some_and(|a| a != "finish");
-        let starts = decision
-            .intended
-            .as_deref()
-            .is_some_and(|a| a.starts_with("start("));
-        if self.config.ground_ahead && goes_on && session.max_name >= needed + u32::from(starts) {
-            let mut session = self.session.take().expect("the session decided");
-            self.run_in_background(Box::new(move || {
-                let started = Instant::now();
-                session.ground_ahead(k + 1)?;
-                session.ahead = started.elapsed();
-                Ok(session)
-            }));
+        if !self.config.ground_ahead {
+            let mut decision = session.decide(knowledge, history, k)?;
+            decision.stats.wait = wait;
+            return Ok(decision);
         }
+        // The step is grounded here; then the session grounds the next time step in
+        // the worker while its solving half solves this step here.
+        let started = Instant::now();
+        session.ground(&knowledge.exogenous_actions, history, k)?;
+        let ground = started.elapsed();
+        let mut half = session
+            .ctl
+            .lend_solver()
+            .map_err(|e| format!("reasoning at step {k}: {e}"))?;
+        let mut session = self.session.take().expect("the session grounded");
+        self.run_in_background(Box::new(move || {
+            let started = Instant::now();
+            session.ground_ahead(k + 1)?;
+            // Added to the start's time at a session's first step.
+            session.ahead += started.elapsed();
+            Ok(session)
+        }));
+        let started = Instant::now();
+        let best = best_model(|on_model| half.solve(&[], on_model), k);
+        let solve = started.elapsed();
+        let joined = Instant::now();
+        let mut session = self.joined(k)?;
+        let wait = wait + joined.elapsed();
+        session.ctl.restore_solver(half);
+        let best = best?;
+        let stats = StepStats {
+            wait,
+            ahead: std::mem::take(&mut session.ahead),
+            ground,
+            solve,
+            ..StepStats::default()
+        };
+        let decision = session.read(knowledge, best, stats, k);
+        // The time step grounded ahead joins the session's program (its facts are not
+        // among this step's shown atoms) in the worker, while the robot acts.
+        self.run_in_background(Box::new(move || {
+            session.ctl.absorb();
+            Ok(session)
+        }));
         Ok(decision)
     }
+
+    /// The session back from the worker.
+    fn joined(&mut self, k: u32) -> Result<Session, String> {
+        self.background = false;
+        self.worker
+            .as_ref()
+            .and_then(Worker::result)
+            .ok_or_else(|| format!("reasoning at step {k}: the session's thread failed"))?
+    }
+}
+
+/// The last (best) model a solve call reports, through `solve`.
+fn best_model(
+    solve: impl FnOnce(
+        &mut dyn FnMut(&aspire_engine::Model) -> bool,
+    ) -> Result<aspire_engine::SolveSummary, aspire_engine::Error>,
+    k: u32,
+) -> Result<Option<aspire_engine::Model>, String> {
+    let mut best = None;
+    solve(&mut |m| {
+        best = Some(m.clone());
+        true
+    })
+    .map_err(|e| format!("reasoning at step {k}: {e}"))?;
+    Ok(best)
 }
 
 impl Reasoner {
@@ -571,23 +625,30 @@ impl Session {
         let t0 = Instant::now();
         self.ground(&knowledge.exogenous_actions, history, k)?;
         let ground = t0.elapsed();
-        let err = |e: aspire_engine::Error| format!("reasoning at step {k}: {e}");
         let t1 = Instant::now();
-        let mut best: Option<(Vec<Symbol>, Vec<i64>)> = None;
-        self.ctl
-            .solve(&[], &mut |c, m| {
-                best = Some((c.shown(m), m.costs.clone()));
-                true
-            })
-            .map_err(err)?;
+        let ctl = &mut self.ctl;
+        let best = best_model(|on_model| ctl.solve(&[], &mut |_, m| on_model(m)), k)?;
         let stats = StepStats {
             ahead: std::mem::take(&mut self.ahead),
             ground,
             solve: t1.elapsed(),
-            atoms: self.ctl.program().atom_count,
-            rules: self.ctl.live_rules(),
             ..StepStats::default()
         };
-        Ok(reason::read(&self.ctl, knowledge, best, stats, k))
+        Ok(self.read(knowledge, best, stats, k))
+    }
+
+    /// The decision of step `k` read from the best model of its solve call, with the
+    /// session's sizes in `stats`.
+    fn read(
+        &self,
+        knowledge: &Knowledge,
+        best: Option<aspire_engine::Model>,
+        mut stats: StepStats,
+        k: u32,
+    ) -> Decision {
+        stats.atoms = self.ctl.program().atom_count;
+        stats.rules = self.ctl.live_rules();
+        let best = best.map(|m| (self.ctl.shown(&m), m.costs));
+        reason::read(&self.ctl, knowledge, best, stats, k)
     }
 }
