@@ -66,8 +66,10 @@ fn nontrivial_sccs_of<'a>(n: usize, succ: impl Fn(usize) -> &'a [u32]) -> (Vec<u
     let mut next = 0u32;
     // Explicit DFS: (node, next successor position).
     let mut dfs: Vec<(u32, usize)> = Vec::new();
+    // A node without successors is a trivial component on its own: it is never
+    // numbered nor stacked (most atoms of a ground program are such nodes).
     for root in 0..n as u32 {
-        if index[root as usize] != u32::MAX {
+        if index[root as usize] != u32::MAX || succ(root as usize).is_empty() {
             continue;
         }
         dfs.push((root, 0));
@@ -82,6 +84,9 @@ fn nontrivial_sccs_of<'a>(n: usize, succ: impl Fn(usize) -> &'a [u32]) -> (Vec<u
                 let w = vs[i];
                 let top = dfs.len() - 1;
                 dfs[top].1 += 1;
+                if succ(w as usize).is_empty() {
+                    continue;
+                }
                 if index[w as usize] == u32::MAX {
                     index[w as usize] = next;
                     low[w as usize] = next;
