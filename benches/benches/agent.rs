@@ -6,11 +6,15 @@
 //! printed by `cargo run --release -p aspire-agent --example latency` (docs/PERFORMANCE.md).
 //! Group `agent_run` reasons with the default reasoner (one incremental session per
 //! run, `aspire_agent::session`), `agent_run_one_shot` grounds the whole program at
-//! every step.
+//! every step. Group `agent_step` measures one reasoning step of the default reasoner:
+//! its latency as the agent reports it (waiting for the second thread, grounding and
+//! solving, `StepStats::latency`), over whole runs of the scenario (so that every step
+//! of it counts once per run), scaled to the number of steps criterion asks for.
 
 use aspire_agent::corridor::Corridor;
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
+use std::time::Duration;
 
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
@@ -58,5 +62,30 @@ fn one_shot(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, scenarios, one_shot);
+/// The mean latency of one reasoning step of built-in scenario `i`, as criterion's
+/// routine: `iters` steps' worth of whole runs.
+fn step_latency(i: usize, iters: u64) -> Duration {
+    let (mut total, mut steps) = (Duration::ZERO, 0u64);
+    while steps < iters.max(1) {
+        let t = aspire_agent::run_builtin(i).expect("the scenario runs");
+        for s in t.steps.iter().filter_map(|s| s.stats.as_ref()) {
+            total += s.latency();
+            steps += 1;
+        }
+    }
+    total.mul_f64(iters as f64 / steps as f64)
+}
+
+fn steps(c: &mut Criterion) {
+    let mut g = c.benchmark_group("agent_step");
+    g.sample_size(20);
+    for i in 0..aspire_agent::BUILTIN_SCENARIOS.len() {
+        g.bench_function(format!("scenario{}", i + 1), |b| {
+            b.iter_custom(|iters| step_latency(i, iters))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, scenarios, one_shot, steps);
 criterion_main!(benches);
