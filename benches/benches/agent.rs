@@ -62,12 +62,12 @@ fn one_shot(c: &mut Criterion) {
     g.finish();
 }
 
-/// The mean latency of one reasoning step of built-in scenario `i`, as criterion's
+/// The mean latency of one reasoning step of the runs `run` makes, as criterion's
 /// routine: `iters` steps' worth of whole runs.
-fn step_latency(i: usize, iters: u64) -> Duration {
+fn step_latency(run: impl Fn() -> aspire_agent::Trace, iters: u64) -> Duration {
     let (mut total, mut steps) = (Duration::ZERO, 0u64);
     while steps < iters.max(1) {
-        let t = aspire_agent::run_builtin(i).expect("the scenario runs");
+        let t = run();
         for s in t.steps.iter().filter_map(|s| s.stats.as_ref()) {
             total += s.latency();
             steps += 1;
@@ -81,9 +81,32 @@ fn steps(c: &mut Criterion) {
     g.sample_size(20);
     for i in 0..aspire_agent::BUILTIN_SCENARIOS.len() {
         g.bench_function(format!("scenario{}", i + 1), |b| {
-            b.iter_custom(|iters| step_latency(i, iters))
+            b.iter_custom(|iters| {
+                step_latency(
+                    || aspire_agent::run_builtin(i).expect("the scenario runs"),
+                    iters,
+                )
+            })
         });
     }
+    let cor = Corridor {
+        rooms: 10,
+        books: 4,
+        max_len: 12,
+    };
+    let text = cor.scenario();
+    g.sample_size(10);
+    g.bench_function("corridor_r10_b4_len12", |b| {
+        b.iter_custom(|iters| {
+            step_latency(
+                || {
+                    aspire_agent::run_text_with_domain("corridor.toml", &text, cor.domain())
+                        .expect("the corridor runs")
+                },
+                iters,
+            )
+        })
+    });
     g.finish();
 }
 
