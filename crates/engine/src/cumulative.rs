@@ -46,6 +46,18 @@
 //!   from the live program, and if even that cannot be a growing solver, a plain one is
 //!   built at every call from then on.
 //!
+//! A plain solver is built in the memory of the one before (`Solver::renew`), and the
+//! session's program keeps no copy of the rules: `live` has them.
+//!
+//! # Lending the solving half
+//! [`Control::lend_solver`] moves `Cumulative` and the solver out of the session into a
+//! [`LentSolver`], which solves the live program as it is; meanwhile the session can
+//! ground (another thread can, holding the session), and what it grounds is held back,
+//! out of the program, the atoms by symbol and `live`, until
+//! [`Control::restore_solver`] and [`Control::absorb`]. Solving and setting externals
+//! need the half and are refused until it is back (`Error::Lent`). The AIA agent
+//! grounds its next time step this way while a step solves.
+//!
 //! On the AIA agent's sessions the plain way is faster (docs/PERFORMANCE.md, "Agent"):
 //! a growing solver keeps the clauses of pruned rules (satisfied at the root, but not
 //! deleted), fixes nothing at the root about a growing atom, and rebuilds its
