@@ -521,15 +521,9 @@ impl Cumulative {
     }
 
     /// The live rules that are not retired.
-    fn live_rules_owned(self) -> Vec<Rule> {
-        let retired = self.retired;
-        let mut r = 0;
-        let mut rules = self.live.rules;
-        rules.retain(|_| {
-            r += 1;
-            !retired.get(r - 1).copied().unwrap_or(false)
-        });
-        rules
+    fn live_rules_owned(mut self) -> Vec<Rule> {
+        self.compact();
+        self.live.rules
     }
 
     /// The number of live rules (for statistics).
@@ -637,11 +631,7 @@ impl Control {
         if self.lent {
             return Err(Error::Lent);
         }
-        if self.options.cr_subset {
-            return Err(Error::Solve(
-                "cumulative mode does not support --cr-mode=subset".into(),
-            ));
-        }
+        self.no_cr_subset()?;
         self.absorb();
         let Some(cumulative) = self.cumulative.take() else {
             return Err(Error::Solve(
@@ -655,6 +645,16 @@ impl Control {
             config: self.options.solve.clone(),
             time_limit: self.time_limit,
         })
+    }
+
+    /// Cumulative mode's solve calls minimise CR-rule applications by cost only.
+    pub(crate) fn no_cr_subset(&self) -> Result<(), Error> {
+        if self.options.cr_subset {
+            return Err(Error::Solve(
+                "cumulative mode does not support --cr-mode=subset".into(),
+            ));
+        }
+        Ok(())
     }
 
     /// Puts back the solving half lent by [`Control::lend_solver`] (with the solver it

@@ -17,13 +17,11 @@ impl Control {
             return Err(Error::Lent);
         }
         self.absorb();
+        if self.cumulative.is_some() {
+            self.no_cr_subset()?;
+        }
         if let Some(c) = &mut self.cumulative {
             // Cumulative mode: a fresh solver for the live program at every call.
-            if self.options.cr_subset {
-                return Err(Error::Solve(
-                    "cumulative mode does not support --cr-mode=subset".into(),
-                ));
-            }
             return c.synced(&mut self.solver, &self.options.solve, self.time_limit);
         }
         let pending = std::mem::take(&mut self.pending);

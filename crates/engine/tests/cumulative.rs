@@ -334,3 +334,19 @@ fn a_released_guard_retracts_its_rules() {
     assert_eq!(answers(&mut ctl), ["a(2)"]);
     assert_eq!(ctl.live_rules(), 1, "the rule of g(1) is pruned");
 }
+
+#[test]
+fn switching_cumulative_mode_off_gives_the_program_its_rules_back() {
+    let mut ctl = Control::new(all_models());
+    ctl.set_cumulative(true);
+    ctl.add_text("t.lp", "{ a }. b :- a. #show a/0. #show b/0.");
+    ctl.ground().expect("grounds");
+    // In cumulative mode the live program has the rules, the program none.
+    assert_eq!(ctl.program().rules.len(), 0);
+    assert_eq!(ctl.live_rules(), 2);
+    let on = answers(&mut ctl);
+    assert_eq!(on, ["", "a b"]);
+    ctl.set_cumulative(false);
+    assert_eq!(ctl.program().rules.len(), 2);
+    assert_eq!(answers(&mut ctl), on);
+}
