@@ -12,11 +12,20 @@
 //! clauses. A translated answer set program shrinks to about what clasp's
 //! preprocessing hands to its search.
 //!
+//! The passes cost the size of the formula. After the first one, they wait until the
+//! search has propagated as many literals as the formula holds since the last pass
+//! (MiniSat's `simpDB_props`): an optimising call that solves a large program many
+//! times, each call fixing a few more literals at the root, would otherwise pass over
+//! every clause at every call (a quarter of the solving instructions of the agent's
+//! largest corridor world).
+//!
 //! # Preconditions and postconditions
-//! Called at decision level 0 (it backtracks there) with the root propagated; afterwards
-//! no stored clause or constraint contains a literal assigned at the root, every root
-//! literal has no reason (level-0 literals are never resolved in analysis), and the root
-//! is propagated again. Propagator state is untouched.
+//! Called at decision level 0 (it backtracks there); afterwards the root is propagated,
+//! and, if the passes ran, no stored clause or constraint contains a literal assigned at
+//! the root and every root literal has no reason. Without them, root literals keep
+//! their reasons (a clause that is one is never deleted, see `reduce.rs`) and clauses
+//! their false literals; level-0 literals are never resolved in analysis either way.
+//! Propagator state is untouched.
 
 use crate::lit::Lit;
 use crate::solver::Solver;
@@ -27,7 +36,7 @@ impl Solver {
     /// unsatisfiable.
     pub fn simplify(&mut self) -> bool {
         self.backtrack(0);
-        for _ in 0..4 {
+        for round in 0..4 {
             if self.unsat {
                 return false;
             }
@@ -36,6 +45,13 @@ impl Solver {
                 return false;
             }
             if self.assign.trail.len() == self.simplified_trail {
+                return true;
+            }
+            // Within a call the rounds go on to the fixpoint.
+            if round == 0
+                && self.stats.simplifications > 0
+                && self.stats.propagations < self.simplify_at_propagations
+            {
                 return true;
             }
             self.stats.simplifications += 1;
@@ -48,6 +64,9 @@ impl Solver {
                 self.unsat = true;
                 return false;
             }
+            // The next passes wait for as many propagations as the formula's size.
+            self.simplify_at_propagations =
+                self.stats.propagations + self.arena.size() as u64 + 2 * self.num_binary as u64;
         }
         // Four rounds without a fixpoint: the rest waits for the next call.
         if self.propagate().is_some() {

@@ -106,6 +106,9 @@ pub struct Solver {
     pub(crate) failed: Vec<Lit>,
     /// Root trail length at the last simplification.
     pub(crate) simplified_trail: usize,
+    /// The propagation count from which root simplification passes again
+    /// (`simplify.rs`).
+    pub(crate) simplify_at_propagations: u64,
     /// Enumeration floor: levels up to here are never undone by backjumps or restarts.
     pub(crate) bt_level: u32,
     pub(crate) restart: RestartState,
@@ -211,6 +214,7 @@ impl Solver {
             assumptions: Vec::new(),
             failed: Vec::new(),
             simplified_trail: 0,
+            simplify_at_propagations: 0,
             bt_level: 0,
             next_reduce,
             reduce_count: 0,
