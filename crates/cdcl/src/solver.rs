@@ -238,7 +238,6 @@ impl Solver {
     /// An empty solver that takes its memory from `spare` (see [`Spare`]).
     pub fn with_spare(config: Config, mut spare: Spare) -> Solver {
         let mut s = Solver::new(config);
-        spare.words.clear();
         s.arena.words = std::mem::take(&mut spare.words);
         s.spare = spare;
         s
@@ -250,11 +249,9 @@ impl Solver {
         salvage(self.watches, &mut spare.watches);
         salvage(self.bins, &mut spare.bins);
         salvage(self.prop_watches, &mut spare.prop_watches);
-        let mut words = self.arena.words;
-        words.clear();
-        if words.capacity() > spare.words.capacity() {
-            spare.words = words;
-        }
+        // The spare's own words went to this solver's arena (`with_spare`).
+        spare.words = self.arena.words;
+        spare.words.clear();
         spare
     }
 

@@ -81,6 +81,7 @@ use crate::facts::Facts;
 use aspire_base::HashMap;
 use aspire_program::{Atom, External, ExternalValue, GroundProgram, HeadKind, Rule};
 use aspire_solve::Solver;
+use std::borrow::Cow;
 
 /// The state of a cumulative session.
 #[derive(Debug, Default)]
@@ -174,7 +175,7 @@ impl Cumulative {
             }
         }
         for r in std::mem::take(&mut delta.rules) {
-            if let Some(r) = self.without_released_owned(r) {
+            if let Some(r) = self.without_released(Cow::Owned(r)) {
                 for &h in &r.head {
                     self.rules_of[h.get() as usize] += 1;
                 }
@@ -208,21 +209,11 @@ impl Cumulative {
         self.live.edges.extend(delta.edges.iter().cloned());
     }
 
-    /// [`Cumulative::without_released`] of a rule of one's own (moved when it has no
-    /// released atom, as most have).
-    fn without_released_owned(&self, r: Rule) -> Option<Rule> {
-        let released = |a: Atom| self.is_released(a);
-        if r.head.iter().any(|&h| released(h))
-            || r.body.lits().any(|l| l.is_positive() && released(l.atom()))
-        {
-            return self.without_released(&r);
-        }
-        Some(r)
-    }
-
     /// The rule with released atoms removed from its head, or `None` when it can never
-    /// fire (a released atom in its positive body) or has nothing left to derive.
-    fn without_released(&self, r: &Rule) -> Option<Rule> {
+    /// fire (a released atom in its positive body) or has nothing left to derive. A
+    /// rule without released atoms comes back as it is (moved if owned, as a grounding
+    /// step's rules are).
+    fn without_released(&self, r: Cow<'_, Rule>) -> Option<Rule> {
         if r.body
             .lits()
             .any(|l| l.is_positive() && self.is_released(l.atom()))
@@ -230,7 +221,7 @@ impl Cumulative {
             return None;
         }
         if !r.head.iter().any(|&h| self.is_released(h)) {
-            return Some(r.clone());
+            return Some(r.into_owned());
         }
         // `a ; b :- B.` with `a` false is `b :- B.`; `{a ; b} :- B.` is `{b} :- B.`;
         // a disjunction left empty is the constraint `:- B.`.
@@ -278,7 +269,7 @@ impl Cumulative {
                 for &h in &self.live.rules[r].head {
                     self.rules_of[h.get() as usize] -= 1;
                 }
-                match self.without_released(&self.live.rules[r]) {
+                match self.without_released(Cow::Borrowed(&self.live.rules[r])) {
                     Some(kept) => {
                         for &h in &kept.head {
                             self.rules_of[h.get() as usize] += 1;
@@ -320,7 +311,7 @@ impl Cumulative {
             for &h in &rule.head {
                 self.rules_of[h.get() as usize] -= 1;
             }
-            match self.without_released(rule) {
+            match self.without_released(Cow::Borrowed(rule)) {
                 Some(kept) => {
                     for &h in &kept.head {
                         self.rules_of[h.get() as usize] += 1;
@@ -395,7 +386,7 @@ impl Cumulative {
     /// Brings `solver` up to date with the live program: hands the pending steps and
     /// value changes to the growing solver, or builds a new solver (growing if asked
     /// for, otherwise plain).
-    pub(crate) fn sync(
+    fn sync(
         &mut self,
         solver: &mut Option<Solver>,
         config: &aspire_solve::SolveConfig,
