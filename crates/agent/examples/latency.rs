@@ -1,14 +1,13 @@
 //! Per-step reasoning latency of the agent: the six scenarios, and corridor worlds.
 //!
-//! `cargo run --release -p aspire-agent --example latency [--one-shot|--growing]
-//! [--spare=N] [--steps] [R B max_len]...` prints, per run, the number of reasoning
+//! `cargo run --release -p aspire-agent --example latency [--one-shot] [--spare=N]
+//! [--no-ahead] [--steps] [R B max_len]...` prints, per run, the number of reasoning
 //! steps and the median / slowest step (the step's reasoning call: waiting for work
 //! begun in the background, grounding, solving; `StepStats::latency`), and whether the
 //! goal was reached. The reasoner is the default one
 //! (`session::Config::default()`: incremental, two spare activity names);
 //! `--one-shot` grounds the whole program at every step instead (`--incremental`
-//! overrides it); `--growing` keeps
-//! one growing solver per incremental session; `--spare=N` gives an incremental
+//! overrides it); `--spare=N` gives an incremental
 //! session N activity names beyond those it needs (`session::Config::spare_names`);
 //! `--no-ahead` grounds each step's new time step in its own call
 //! (`session::Config::ground_ahead` off); `--steps` prints every step's times and
@@ -80,10 +79,9 @@ fn main() {
     if flag("--one-shot") {
         config.incremental = false;
     }
-    if flag("--incremental") || flag("--growing") {
+    if flag("--incremental") {
         config.incremental = true;
     }
-    config.growing_solver = flag("--growing");
     if flag("--no-ahead") {
         config.ground_ahead = false;
     }

@@ -42,9 +42,10 @@
 //! # Atoms that every step defines anew
 //! An atom that the AIA rules of every step define (`unobserved(A, I)` of a past step,
 //! `some_action_occurred(I)`, `has_component(AN, K)`) gets new rules at each step while
-//! the old ones drop out with their guard. The engine's growing solver (one solver per
-//! session, `Control::set_growing_solver`) can follow that only for external atoms:
-//! `unobserved/2` (shown, read by the agent) is declared external in `step(t)`, and the
+//! the old ones drop out with their guard. The engine's kept fact propagation counts a
+//! non-external atom without live rules false, and must start over when such an atom
+//! gets a rule again; so `unobserved/2` (shown, read by the agent) is declared
+//! external in `step(t)`, and the
 //! *now-local* predicates, defined and read only by statements of the now part and not
 //! shown, get the step as a last argument there ([`rename_now_local`]), so that each
 //! step has atoms of its own. So do the statics of every activity name, not only of
@@ -808,10 +809,10 @@ fn add_binding(st: &mut Statement, v: StrId, value: Term) {
 /// Gives the *now-local* predicates the current step as a last argument in the
 /// statements of the now part: a predicate that only statements of the now part define
 /// and read (not declared, not shown). Without it such an atom (`some_action_occurred`,
-/// `has_component`, rules 61 and 65) would get rules at every step, which the engine's
-/// growing solver can only follow for external atoms; with it each step has atoms of
-/// its own, as the CR-rule names do ([`rename_cr`]), and the atoms of a released step
-/// are false for good.
+/// `has_component`, rules 61 and 65) would get rules at every step, after its rules of
+/// the step before were pruned (and the engine's kept fact propagation had counted it
+/// false); with it each step has atoms of its own, as the CR-rule names do
+/// ([`rename_cr`]), and the atoms of a released step are false for good.
 fn rename_now_local(
     mind: &Program,
     only_now: &[bool],

@@ -67,11 +67,6 @@ pub struct Config {
     /// when an activity starts, and its first step grounds everything). [default 2:
     /// the six scenarios start at most two activities] [range 0..]
     pub spare_names: u32,
-    /// In incremental mode, keep one growing solver per session (learnt clauses kept,
-    /// see `aspire_engine`'s `cumulative` module) instead of building the solver from
-    /// the live program at every step. [default false: slower on the robot's scenarios,
-    /// see docs/PERFORMANCE.md, "Agent"]
-    pub growing_solver: bool,
     /// In incremental mode, decide the first step of a session one-shot while a second
     /// thread grounds in the new session what the next step needs
     /// ([`Session::start`]); the session takes over at the next step.
@@ -109,7 +104,6 @@ impl Default for Config {
         Config {
             incremental: true,
             spare_names: 2,
-            growing_solver: false,
             background_start: true,
             ground_ahead: true,
         }
@@ -186,18 +180,14 @@ impl Reasoner {
         let needed = history.activities.len() as u32 + 1;
         if self.session.as_ref().is_none_or(|s| s.max_name < needed) {
             self.session = None;
-            let (max_name, growing, ahead) = (
-                needed + self.config.spare_names,
-                self.config.growing_solver,
-                self.config.ground_ahead,
-            );
+            let (max_name, ahead) = (needed + self.config.spare_names, self.config.ground_ahead);
             if self.config.background_start {
                 let split = Arc::clone(&split);
                 let past = history.clone();
                 let exogenous = knowledge.exogenous_actions.clone();
                 self.run_in_background(Box::new(move || {
                     let started = Instant::now();
-                    let mut session = Session::new(&split, max_len, max_name, growing);
+                    let mut session = Session::new(&split, max_len, max_name);
                     session.start(&exogenous, &past, k, k + u32::from(ahead))?;
                     // The engine's kept fact propagation, which the next step's solve
                     // call would otherwise build first.
@@ -209,7 +199,7 @@ impl Reasoner {
                 decision.stats.wait = wait;
                 return Ok(decision);
             }
-            self.session = Some(Session::new(&split, max_len, max_name, growing));
+            self.session = Some(Session::new(&split, max_len, max_name));
         }
         let session = self.session.as_mut().expect("the session was just made");
         if !self.config.ground_ahead {
@@ -385,9 +375,8 @@ pub struct Session {
 }
 
 impl Session {
-    /// A session over `split` with activity names `1..=max_name`; with one growing
-    /// solver if `growing_solver`.
-    pub fn new(split: &Split, max_len: u32, max_name: u32, growing_solver: bool) -> Session {
+    /// A session over `split` with activity names `1..=max_name`.
+    pub fn new(split: &Split, max_len: u32, max_name: u32) -> Session {
         let options = Options {
             consts: vec![
                 ("max_len".into(), max_len.to_string()),
@@ -397,7 +386,6 @@ impl Session {
         };
         let mut ctl = Control::with_symbols(options, split.symbols.clone());
         ctl.set_cumulative(true);
-        ctl.set_growing_solver(growing_solver);
         ctl.add_ast(&split.program);
         ctl.add_text("<mind parts>", split.declarations);
         Session {

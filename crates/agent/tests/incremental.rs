@@ -1,9 +1,8 @@
 //! Incremental reasoning (one cumulative engine session per run, `session.rs`) must
 //! behave like one-shot reasoning (the whole program grounded at every step): the same
 //! actions, results, plans, outcome and final state at every step of the six scenarios,
-//! and an equally good run in a small corridor world; with a solver built at every
-//! step, with one growing solver per session, with the next time step grounded ahead
-//! in a second thread, and with the default reasoner (whose sessions' first steps are
+//! and an equally good run in a small corridor world; with each step grounded in its
+//! own call, with the next time step grounded ahead in a second thread, and with the default reasoner (whose sessions' first steps are
 //! reasoned one-shot while the session grounds them in a second thread, and which
 //! grounds ahead).
 //!
@@ -26,17 +25,8 @@ fn config(incremental: bool, spare_names: u32) -> Config {
     Config {
         incremental,
         spare_names,
-        growing_solver: false,
         background_start: false,
         ground_ahead: false,
-    }
-}
-
-/// Incremental reasoning with one growing solver per session.
-fn growing(spare_names: u32) -> Config {
-    Config {
-        growing_solver: true,
-        ..config(true, spare_names)
     }
 }
 
@@ -79,32 +69,23 @@ fn the_six_scenarios_incrementally() {
             &default,
             &format!("scenario {} (default)", i + 1),
         );
-        // The time steps grounded ahead, without the background start, with either
-        // solver.
-        for (what, base) in [("", config(true, 2)), (", growing solver", growing(2))] {
-            let ahead = Config {
-                ground_ahead: true,
-                ..base
-            };
-            let inc = run_builtin_with(i, &ahead).expect("incremental run grounding ahead");
-            same(
-                &one_shot,
-                &inc,
-                &format!("scenario {} (ground ahead{what})", i + 1),
-            );
-        }
+        // The time steps grounded ahead, without the background start.
+        let ahead = Config {
+            ground_ahead: true,
+            ..config(true, 2)
+        };
+        let inc = run_builtin_with(i, &ahead).expect("incremental run grounding ahead");
+        same(
+            &one_shot,
+            &inc,
+            &format!("scenario {} (ground ahead)", i + 1),
+        );
         for spare in [0, 2] {
             let inc = run_builtin_with(i, &config(true, spare)).expect("incremental run");
             same(
                 &one_shot,
                 &inc,
                 &format!("scenario {} (spare names {spare})", i + 1),
-            );
-            let inc = run_builtin_with(i, &growing(spare)).expect("incremental run");
-            same(
-                &one_shot,
-                &inc,
-                &format!("scenario {} (spare names {spare}, growing solver)", i + 1),
             );
         }
     }
@@ -123,9 +104,6 @@ fn a_corridor_incrementally() {
     let b = run_text_with_domain_and("c.toml", &text, c.domain(), &config(true, 0))
         .expect("incremental run");
     equally_good(&a, &b, "corridor R=4 B=2 max_len=10");
-    let b = run_text_with_domain_and("c.toml", &text, c.domain(), &growing(0))
-        .expect("incremental run");
-    equally_good(&a, &b, "corridor R=4 B=2 max_len=10, growing solver");
     let b = run_text_with_domain_and("c.toml", &text, c.domain(), &Config::default())
         .expect("default run");
     equally_good(&a, &b, "corridor R=4 B=2 max_len=10, default reasoner");

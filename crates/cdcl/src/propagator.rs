@@ -85,8 +85,7 @@ pub const PRIORITY_UNFOUNDED: u32 = 50;
 pub const PRIORITY_DEFAULT: u32 = 100;
 
 /// A non-clausal inference component; see the module documentation for the contract.
-/// (`Send`, so that a solver, and an engine session holding one, can move to another
-/// thread: the agent grounds a new session in a second thread.)
+/// (`Send`, so that a solver, and whatever holds one, can move to another thread.)
 pub trait Propagator: Any + Send {
     /// The order among propagators (lower first). [default: `PRIORITY_DEFAULT`]
     fn priority(&self) -> u32 {

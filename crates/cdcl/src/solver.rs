@@ -136,8 +136,8 @@ pub struct Solver {
 /// The memory of a solver worth keeping for the next one ([`Solver::into_spare`],
 /// [`Solver::with_spare`]): its per-literal lists, emptied, and its clause arena's
 /// words, cleared. A caller that builds a solver for a slightly larger program at
-/// every step (the engine's cumulative sessions) thus grows each list once in the
-/// session instead of once per build; nothing of the old solver's content survives.
+/// every step thus grows each list once, not once per build; nothing of the old
+/// solver's content survives.
 #[derive(Debug, Default)]
 pub struct Spare {
     watches: Vec<Vec<crate::watch::Watch>>,
@@ -574,8 +574,8 @@ impl Solver {
 
     /// Removes propagator `id` for good: its watches go, it is never called again (its
     /// id stays taken). Backtracks to the root first; the caller must know that no
-    /// literal of the root level has the propagator as its reason (a propagator guarded
-    /// by an assumption, as the unfounded-set checks of a growing ASP solver are).
+    /// literal of the root level has the propagator as its reason (for instance, one
+    /// that acts only under an assumption).
     pub fn remove_propagator(&mut self, id: PropId) {
         self.backtrack(0);
         let Some(slot) = self.props.get_mut(id.0 as usize) else {

@@ -23,30 +23,17 @@
 //!
 //! # Solving
 //! Since definitions grow between steps, the completion of a solver built for an
-//! earlier step is not that of the current program. Two ways to solve:
+//! earlier step is not that of the current program: a fresh solver is built from the
+//! live program (the union minus the pruned rules) at every solve call. Nothing learnt
+//! is kept, but what a release pruned is gone from the solver. The fact propagation the
+//! solver's program goes through is kept from call to call (`crate::facts`): what holds
+//! whatever the externals' values follows each step and release, and each call
+//! propagates only its values on a copy. A release then *retires* the released atom's
+//! rules in place (found through the propagation's occurrence lists, not by a scan),
+//! and the retired rules leave `live` when they are more than half of it (and more
+//! than 1,024).
 //!
-//! - *plain* (the default): a fresh solver is built from the live program (the union
-//!   minus the pruned rules) at every solve call; nothing learnt is kept, but what a
-//!   release pruned is gone from the solver. The fact propagation the solver's program
-//!   goes through is kept from call to call (`crate::facts`): what holds whatever the
-//!   externals' values follows each step and release, and each call propagates only
-//!   its values on a copy. A release then *retires* the released atom's rules in
-//!   place (found through the propagation's occurrence lists, not by a scan), and
-//!   the retired rules leave `live` when they are more than half of it (and more than
-//!   1,024).
-//! - *growing* ([`Control::set_growing_solver`]): one solver for the session
-//!   (`aspire_solve`'s `growing` module). Every external atom may receive rules in
-//!   later steps; its support clause and the unfounded-set check carry an activation
-//!   literal that is retired and renewed when the program changes, so clauses learnt
-//!   from them are satisfied from then on and the rest stay sound. Each grounding step
-//!   (its rules without the pruned ones), value change, release and closed definition
-//!   ([`Control::close_external`]) is handed to that solver before the next solve call.
-//!   Where it cannot follow (a non-external atom of an earlier step gets rules, a
-//!   disjunctive head, a value of an atom that is not external to it), it is rebuilt
-//!   from the live program, and if even that cannot be a growing solver, a plain one is
-//!   built at every call from then on.
-//!
-//! A plain solver is built in the memory of the one before (`Solver::renew`), and the
+//! Each solver is built in the memory of the one before (`Solver::renew`), and the
 //! session's program keeps no copy of the rules: `live` has them.
 //!
 //! # Lending the solving half
@@ -58,10 +45,14 @@
 //! need the half and are refused until it is back (`Error::Lent`). The AIA agent
 //! grounds its next time step this way while a step solves.
 //!
-//! On the AIA agent's sessions the plain way is faster (docs/PERFORMANCE.md, "Agent"):
-//! a growing solver keeps the clauses of pruned rules (satisfied at the root, but not
-//! deleted), fixes nothing at the root about a growing atom, and rebuilds its
-//! unfounded-set check at every step.
+//! Why not one solver that grows with the program (activation literals on the support
+//! clauses and the unfounded-set check of every atom that may still get rules, retired
+//! and renewed at each step, as incremental SAT withdraws clauses)? It would keep the
+//! clauses and weight constraints of pruned rules (satisfied at the root, but not
+//! deleted, and still propagating), fix nothing at the root about an atom that may get
+//! rules, and rebuild its unfounded-set check at every step: on the AIA agent's steps,
+//! where each release prunes the rules of the step before, it was slower than a
+//! rebuild on every scenario.
 //!
 //! # Invariants
 //! - `live` holds exactly the rules, minimize statements and directives of every
@@ -73,8 +64,6 @@
 //!   nor positive body).
 //! - When `facts` is not stale, it has taken in every rule of `live`, every external
 //!   declaration and value, every release and closed definition (see its module).
-//! - When `synced`, the session's solver is a growing solver for the live program as
-//!   it was before the operations in `ops`.
 
 use crate::control::{Control, Error};
 use crate::facts::Facts;
@@ -94,37 +83,15 @@ pub(crate) struct Cumulative {
     values: HashMap<Atom, ExternalValue>,
     /// The released atoms (index by atom number).
     released: Vec<bool>,
-    /// The time the last solver construction (or update) took.
+    /// The time the last solver construction took.
     pub(crate) build_time: std::time::Duration,
-    /// The grounding steps and value changes not yet handed to the growing solver
-    /// (recorded only while `growing`).
-    ops: Vec<Op>,
-    /// Whether the session's solver is a growing solver for the live program before
-    /// `ops`.
-    synced: bool,
-    /// Whether the session asked for a growing solver and none failed so far (plain
-    /// solvers otherwise).
-    growing: bool,
-    /// How many times the solver was built from the whole live program.
-    pub(crate) rebuilds: u32,
-    /// The plain solver's fact propagation, kept from one solve call to the next
+    /// The solver's fact propagation, kept from one solve call to the next
     /// (`None` until the first plain solver is built).
     facts: Option<Facts>,
     /// The rules of `live` retired by a release while `facts` follows the session:
     /// they stay in place, out of every solver, until the next compaction.
     retired: Vec<bool>,
     retired_count: usize,
-}
-
-/// A change to hand to the growing solver.
-#[derive(Debug)]
-enum Op {
-    /// A grounding step, without the rules pruned by releases.
-    Step(Box<GroundProgram>),
-    /// A new value (or the release) of an atom.
-    Value(Atom, ExternalValue),
-    /// The end of an external atom's definition.
-    Close(Atom),
 }
 
 impl Cumulative {
@@ -148,20 +115,9 @@ impl Cumulative {
     /// its rules: the session's program keeps everything else of it.
     pub(crate) fn append(&mut self, delta: &mut GroundProgram) {
         self.grow(delta.atom_count);
-        // Only a growing solver takes the step as it is (without the pruned rules); a
-        // plain one is built from `live`.
-        let mut step = self.growing.then(|| GroundProgram {
-            atom_count: delta.atom_count,
-            minimizes: delta.minimizes.clone(),
-            projections: delta.projections.clone(),
-            assumptions: delta.assumptions.clone(),
-            heuristics: delta.heuristics.clone(),
-            edges: delta.edges.clone(),
-            ..GroundProgram::default()
-        });
         for e in &delta.externals {
             if e.value == ExternalValue::Release {
-                self.prune(e.atom);
+                self.release(e.atom);
             } else if self.is_released(e.atom) {
                 continue;
             } else {
@@ -170,23 +126,14 @@ impl Cumulative {
                     f.declare(e.atom);
                 }
             }
-            if let Some(st) = &mut step {
-                st.externals.push(*e);
-            }
         }
         for r in std::mem::take(&mut delta.rules) {
             if let Some(r) = self.without_released(Cow::Owned(r)) {
                 for &h in &r.head {
                     self.rules_of[h.get() as usize] += 1;
                 }
-                if let Some(st) = &mut step {
-                    st.rules.push(r.clone());
-                }
                 self.live.rules.push(r);
             }
-        }
-        if let Some(st) = step {
-            self.ops.push(Op::Step(Box::new(st)));
         }
         self.retired.resize(self.live.rules.len(), false);
         if let Some(f) = &mut self.facts {
@@ -243,15 +190,6 @@ impl Cumulative {
 
     /// Makes `atom` false for good and prunes the live rules that mention it.
     pub(crate) fn release(&mut self, atom: Atom) {
-        if self.growing && !self.is_released(atom) {
-            self.ops.push(Op::Value(atom, ExternalValue::Release));
-        }
-        self.prune(atom);
-    }
-
-    /// [`Cumulative::release`] without telling the solver (a release inside a grounding
-    /// step reaches it with the step).
-    fn prune(&mut self, atom: Atom) {
         self.grow(atom.get());
         if self.is_released(atom) {
             return;
@@ -359,9 +297,6 @@ impl Cumulative {
             if let Some(f) = &mut self.facts {
                 f.declare(atom);
             }
-            if self.growing {
-                self.ops.push(Op::Value(atom, value));
-            }
         }
         true
     }
@@ -377,68 +312,19 @@ impl Cumulative {
         if let Some(f) = &mut self.facts {
             f.close(&self.live.rules, atom);
         }
-        if self.growing {
-            self.ops.push(Op::Close(atom));
-        }
         true
     }
 
-    /// Brings `solver` up to date with the live program: hands the pending steps and
-    /// value changes to the growing solver, or builds a new solver (growing if asked
-    /// for, otherwise plain).
-    fn sync(
-        &mut self,
-        solver: &mut Option<Solver>,
-        config: &aspire_solve::SolveConfig,
-    ) -> Result<(), Error> {
-        let start = std::time::Instant::now();
-        let ops = std::mem::take(&mut self.ops);
-        if self.synced
-            && let Some(s) = solver.as_mut()
-            && ops.iter().all(|op| match op {
-                Op::Step(p) => s.add_program(p).is_ok(),
-                Op::Close(a) => s.close(*a),
-                Op::Value(a, v) => {
-                    let ok = s.is_assignable(*a);
-                    if ok {
-                        s.assign_external(*a, *v);
-                    }
-                    ok
-                }
-            })
-        {
-            self.build_time = start.elapsed();
-            return Ok(());
-        }
-        // The growing solver could not follow (or there is none): build one afresh.
-        self.rebuilds += 1;
-        if self.growing {
-            self.compact();
-            self.live.externals = self.sorted_values();
-            let result = Solver::new_growing(&self.live, config);
-            self.live.externals.clear();
-            if let Ok(s) = result {
-                *solver = Some(s);
-                self.synced = true;
-                self.build_time = start.elapsed();
-                return Ok(());
-            }
-            self.growing = false;
-        }
-        self.synced = false;
-        let old = solver.take();
-        *solver = Some(self.solver(config, old)?);
-        Ok(())
-    }
-
-    /// [`Cumulative::sync`], then the solver with the time limit of each call.
+    /// A new solver for the live program (in the memory of the one before), with the
+    /// time limit of each call.
     pub(crate) fn synced<'s>(
         &mut self,
         solver: &'s mut Option<Solver>,
         config: &aspire_solve::SolveConfig,
         time_limit: Option<std::time::Duration>,
     ) -> Result<&'s mut Solver, Error> {
-        self.sync(solver, config)?;
+        let old = solver.take();
+        *solver = Some(self.solver(config, old)?);
         let s = solver.as_mut().expect("sync leaves a solver");
         s.set_time_limit(time_limit);
         Ok(s)
@@ -487,9 +373,6 @@ impl Cumulative {
     /// Brings the plain solver's fact propagation up to date (built, or rebuilt when
     /// stale), so that the next solve call only adds the values.
     pub(crate) fn prepare(&mut self) {
-        if self.growing {
-            return;
-        }
         // Retired rules are dropped once they are more than half of the rules (the
         // propagation is rebuilt then).
         if self.retired_count > 1024 && 2 * self.retired_count > self.live.rules.len() {
@@ -572,36 +455,15 @@ impl Control {
     /// Declares, in cumulative mode, that the external atom `atom` (of value `False`)
     /// gets no more rules: from now on it is a normal atom defined by its rules. This
     /// changes no answer set (an external of value `False` is defined by its rules
-    /// anyway), but the growing solver can then fix its consequences for good, as for
-    /// any normal atom, instead of re-deriving them under an assumption in every call.
-    /// A later rule for it is still taken (the solver is rebuilt then). Returns `false`
-    /// if the symbol is not such an external (outside cumulative mode: always).
+    /// anyway), but the kept fact propagation can then count it false when it has no
+    /// rule. A later rule for it is still taken. Returns `false` if the symbol is not
+    /// such an external (outside cumulative mode: always).
     pub fn close_external(&mut self, atom: aspire_program::Symbol) -> bool {
         self.absorb();
         let Some(a) = self.atom_of(atom) else {
             return false;
         };
         self.cumulative.as_mut().is_some_and(|c| c.close(a))
-    }
-
-    /// Chooses, in cumulative mode, between one growing solver for the session (on) and
-    /// a plain solver built from the live program at every solve call (off, the
-    /// default; see the module documentation). Call it after [`Control::set_cumulative`].
-    /// Ignored while the solving half is lent.
-    pub fn set_growing_solver(&mut self, on: bool) {
-        if self.lent {
-            return;
-        }
-        if let Some(c) = &mut self.cumulative {
-            if on {
-                c.compact();
-                c.facts = None;
-            }
-            c.growing = on;
-            c.synced = false;
-            c.ops.clear();
-        }
-        self.solver = None;
     }
 
     /// Whether cumulative mode is on.
@@ -681,13 +543,6 @@ impl Control {
             .as_ref()
             .map(|c| c.build_time)
             .unwrap_or_default()
-    }
-
-    /// How many times cumulative mode built its solver from the whole live program
-    /// (once at the first solve call; again where the growing solver cannot follow, see
-    /// the module documentation). Zero outside cumulative mode.
-    pub fn solver_rebuilds(&self) -> u32 {
-        self.cumulative.as_ref().map_or(0, |c| c.rebuilds)
     }
 
     /// The number of rules a cumulative solve call would see (all rules otherwise).

@@ -7,14 +7,13 @@
 //!
 //! Two generators, any rules (positive cycles within and across steps) and rules
 //! without positive cycles, each with and without weak constraints (then the optimal
-//! models and their costs must agree). The session's growing solver must follow every
-//! step: it is built once, at the first solve call; the session's plain solver (built
-//! at every call from the live program, its fact propagation kept from call to call)
-//! must agree as well. A third setting leaves one predicate undeclared, so that normal
-//! atoms get rules in several steps; it compares the growing solver with a plain one
-//! built at every call.
+//! models and their costs must agree). The session's solver is built at every call
+//! from the live program, its fact propagation kept from call to call. A third setting
+//! leaves one predicate undeclared, so that normal atoms get rules in several steps,
+//! and closes the definitions of external atoms now and then; it compares the sessions
+//! that close with one that does not (closing changes no answer set).
 //!
-//! A third session solves as the AIA agent does: from its second step on, it lends
+//! A second session solves as the AIA agent does: from its second step on, it lends
 //! its solving half (`Control::lend_solver`), grounds the step while the half is out
 //! (held back), checks that the half still solves the program of the step before and
 //! that the session refuses to solve or set externals meanwhile, and takes the step
@@ -127,12 +126,12 @@ fn guard(ctl: &mut Control, j: usize) -> Symbol {
         .function_str("g", &[Symbol::int(j as i32)], false)
 }
 
-/// Runs one random session; returns the number of solve calls and of solver builds
-/// of its growing solver. With `kind.closed` only `p` and `q` are declared external, so
-/// that `r` gets rules in several steps as a normal atom; the grounder then treats a
-/// `not r(X)` before any rule for `r` as true, which one-shot grounding does not, and
-/// the reference is a session with a plain solver per call instead.
-fn run(seed: u64, kind: Kind) -> (u32, u32) {
+/// Runs one random session; returns the number of solve calls. With `kind.closed` only
+/// `p` and `q` are declared external, so that `r` gets rules in several steps as a
+/// normal atom; the grounder then treats a `not r(X)` before any rule for `r` as true,
+/// which one-shot grounding does not, and the reference is a session that closes no
+/// definition instead.
+fn run(seed: u64, kind: Kind) -> u32 {
     let mut rng = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
     let open = if kind.closed {
         "#external p(X) : d(X). #external q(X) : d(X).\n"
@@ -144,9 +143,8 @@ fn run(seed: u64, kind: Kind) -> (u32, u32) {
         Control::new(all_models()),
         Control::new(all_models()),
     ];
-    for (c, ctl) in ctls.iter_mut().enumerate() {
+    for ctl in &mut ctls {
         ctl.set_cumulative(true);
-        ctl.set_growing_solver(c == 0);
         ctl.add_text("base.lp", &format!("{BASE}{open}"));
         ctl.ground().expect("base grounds");
     }
@@ -155,7 +153,7 @@ fn run(seed: u64, kind: Kind) -> (u32, u32) {
     let mut guards: Vec<ExternalValue> = Vec::new();
     let steps = 1 + rng.below(5) as usize;
     let mut solves = 0;
-    // The plain session's answer sets at the step before.
+    // The answer sets at the step before.
     let mut before: Option<Vec<String>> = None;
     for i in 0..steps {
         let mut text = format!("#program s{i}.\n#external g({i}).\n");
@@ -224,26 +222,26 @@ fn run(seed: u64, kind: Kind) -> (u32, u32) {
             *value = v;
         }
         // Closing an external's definition changes no answer set (a later rule for it
-        // still counts).
+        // still counts): the first session does not.
         if kind.closed && rng.below(2) == 0 {
             let name = rng.pick(&["p", "q"]);
             let x = Symbol::int(1 + rng.below(3) as i32);
-            for ctl in &mut ctls {
+            for ctl in &mut ctls[1..] {
                 let a = ctl.symbols_mut().function_str(name, &[x], false);
                 ctl.close_external(a);
             }
         }
-        let got = answers(&mut ctls[0]);
+        let unclosed = answers(&mut ctls[0]);
         let plain = answers(&mut ctls[1]);
         let lent = answers(&mut ctls[2]);
         let want = if kind.closed {
-            plain.clone()
+            unclosed.clone()
         } else {
             one_shot(&statements, &guards)
         };
-        // The growing solver, and the plain one (its fact propagation kept from call
-        // to call), against the reference.
-        for (what, answer) in [("growing", &got), ("plain", &plain), ("lent", &lent)] {
+        // Each session (its fact propagation kept from call to call) against the
+        // reference.
+        for (what, answer) in [("unclosed", &unclosed), ("plain", &plain), ("lent", &lent)] {
             assert_eq!(
                 answer,
                 &want,
@@ -251,28 +249,21 @@ fn run(seed: u64, kind: Kind) -> (u32, u32) {
                 statements.join("\n")
             );
         }
-        before = Some(plain);
         // A second call without changes sees the same answer sets.
         if rng.below(4) == 0 {
-            assert_eq!(answers(&mut ctls[0]), got, "seed {seed}, step {i}, again");
+            assert_eq!(answers(&mut ctls[1]), plain, "seed {seed}, step {i}, again");
             solves += 1;
         }
+        before = Some(plain);
         solves += 1;
     }
-    (solves, ctls[0].solver_rebuilds())
+    solves
 }
 
-/// Runs 300 sessions of `kind`, checks each with `check(seed, solves, builds)`, and
-/// prints the totals.
-fn sessions(kind: Kind, check: impl Fn(u64, u32, u32)) {
-    let (mut solves, mut builds) = (0, 0);
-    for seed in 0..300 {
-        let (s, b) = run(seed, kind);
-        check(seed, s, b);
-        solves += s;
-        builds += b;
-    }
-    println!("{kind:?}: {solves} solve calls, {builds} solver builds");
+/// Runs 300 sessions of `kind` and prints the number of solve calls.
+fn sessions(kind: Kind) {
+    let solves: u32 = (0..300).map(|seed| run(seed, kind)).sum();
+    println!("{kind:?}: {solves} solve calls");
 }
 
 #[test]
@@ -284,28 +275,19 @@ fn cumulative_sessions_equal_one_shot_grounding() {
                 optimize,
                 closed: false,
             };
-            // The first solve call builds the solver; later ones only extend it.
-            sessions(kind, |seed, s, b| {
-                assert_eq!(
-                    b, 1,
-                    "seed {seed} ({kind:?}): {b} builds in {s} solve calls"
-                );
-            });
+            sessions(kind);
         }
     }
 }
 
 #[test]
-fn the_growing_solver_equals_a_plain_one_on_normal_atoms_defined_in_several_steps() {
+fn closed_definitions_and_normal_atoms_defined_in_several_steps() {
     for optimize in [false, true] {
-        let kind = Kind {
+        sessions(Kind {
             acyclic: false,
             optimize,
             closed: true,
-        };
-        // A normal atom of an earlier step that gets rules makes the engine rebuild
-        // the solver: any number of builds is right.
-        sessions(kind, |_, _, _| {});
+        });
     }
 }
 

@@ -15,13 +15,6 @@
 /// Marks atoms that are on no positive cycle.
 pub(crate) const NONE: u32 = u32::MAX;
 
-/// Computes the non-trivial SCCs of a graph given as adjacency lists over `0..n`.
-/// Returns the component of each node (`NONE` for trivial ones) and the number of
-/// non-trivial components.
-pub(crate) fn nontrivial_sccs(succ: &[Vec<u32>]) -> (Vec<u32>, u32) {
-    nontrivial_sccs_of(succ.len(), |v| &succ[v])
-}
-
 /// A graph in compressed rows: the successors of `v` are
 /// `targets[offsets[v]..offsets[v + 1]]`.
 pub(crate) struct Csr {
@@ -47,7 +40,8 @@ impl Csr {
         Csr { offsets, targets }
     }
 
-    /// The non-trivial SCCs, as [`nontrivial_sccs`].
+    /// The non-trivial SCCs: the component of each node (`NONE` for trivial ones) and
+    /// the number of non-trivial components.
     pub fn nontrivial_sccs(&self) -> (Vec<u32>, u32) {
         let n = self.offsets.len() - 1;
         nontrivial_sccs_of(n, |v| {
@@ -133,8 +127,8 @@ mod tests {
     #[test]
     fn finds_cycles_only() {
         // 0 → 1 → 2 → 0, 3 → 3, 4 → 0.
-        let g = vec![vec![1], vec![2], vec![0], vec![3], vec![0]];
-        let (scc, n) = nontrivial_sccs(&g);
+        let g = [vec![1], vec![2], vec![0], vec![3], vec![0]];
+        let (scc, n) = nontrivial_sccs_of(g.len(), |v| &g[v]);
         assert_eq!(n, 2);
         assert_eq!(scc[0], scc[1]);
         assert_eq!(scc[1], scc[2]);

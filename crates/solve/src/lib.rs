@@ -6,8 +6,6 @@
 //!   bodies, choice rules, integrity constraints, externals, shifting of head-cycle-free
 //!   disjunctions, light preprocessing;
 //! - `external`: which rules define an external atom (clasp's semantics);
-//! - `growing`: atoms whose rules grow over the steps (activation literals on their
-//!   support clauses), for the engine's cumulative mode;
 //! - `graph`: positive dependency SCCs (tightness);
 //! - `unfounded`: the unfounded-set propagator with source pointers and loop nogoods,
 //!   attached only to non-trivial SCCs;
@@ -29,7 +27,6 @@ mod edge;
 mod enumerate;
 mod external;
 mod graph;
-mod growing;
 mod minimal;
 mod minimize;
 mod model;

@@ -27,8 +27,6 @@ pub(crate) enum AtomState {
     Defined,
     /// External with this value.
     External(ExternalValue),
-    /// External with this value whose rules may grow over the steps (`growing.rs`).
-    Growing(ExternalValue),
 }
 
 /// An error in a program handed to the solver.
@@ -38,8 +36,6 @@ pub enum SolveError {
     Invalid(String),
     /// An atom of an earlier step received rules although it is not external.
     Redefinition(Atom),
-    /// A growing solver (`growing.rs`) cannot take this construct.
-    Growing(&'static str),
 }
 
 impl std::fmt::Display for SolveError {
@@ -49,7 +45,6 @@ impl std::fmt::Display for SolveError {
             SolveError::Redefinition(a) => {
                 write!(f, "atom {} of an earlier step is redefined", a.get())
             }
-            SolveError::Growing(what) => write!(f, "a growing solver cannot take {what}"),
         }
     }
 }
@@ -130,7 +125,6 @@ pub struct Solver {
     pub(crate) body_buf: Vec<Lit>,
     pub(crate) num_bodies: usize,
     pub(crate) ufs_atoms: usize,
-    pub(crate) ufs_props: Vec<PropId>,
     pub(crate) objective: Objective,
     /// The minimize propagator and the objective version it was built for.
     pub(crate) minimize: Option<(PropId, u64)>,
@@ -147,8 +141,6 @@ pub struct Solver {
     /// The acyclicity propagator of the `#edge` directives (`edge.rs`), once there are
     /// edges.
     pub(crate) acyclicity: Option<PropId>,
-    /// The state of growing definitions, for a solver made by `new_growing`.
-    pub(crate) growing: Option<crate::growing::Growing>,
 }
 
 impl std::fmt::Debug for Solver {
@@ -216,7 +208,6 @@ impl Solver {
             body_buf: Vec::new(),
             num_bodies: 0,
             ufs_atoms: 0,
-            ufs_props: Vec::new(),
             objective: Objective::default(),
             minimize: None,
             program_projection: None,
@@ -226,7 +217,6 @@ impl Solver {
             bound_act: None,
             time_limit: None,
             acyclicity: None,
-            growing: None,
         }
     }
 
@@ -246,20 +236,8 @@ impl Solver {
         match self.atom_state[a] {
             AtomState::External(_) if value == ExternalValue::Release => self.release(atom),
             AtomState::External(_) => self.atom_state[a] = AtomState::External(value),
-            AtomState::Growing(_) if value == ExternalValue::Release => self.release(atom),
-            AtomState::Growing(_) => self.set_growing(a, value),
             _ => {}
         }
-    }
-
-    /// Whether `atom` is an external (or growing) atom whose value can be assigned.
-    pub fn is_assignable(&self, atom: Atom) -> bool {
-        let a = atom.get() as usize;
-        a < self.atom_state.len()
-            && matches!(
-                self.atom_state[a],
-                AtomState::External(_) | AtomState::Growing(_)
-            )
     }
 
     /// The options.
@@ -325,14 +303,11 @@ impl Solver {
     /// ones, and literals fixed by earlier optimisation phases.
     pub(crate) fn assumption_lits(&self, assumptions: &[AtomLit]) -> Vec<Lit> {
         let mut out = self.program_assumptions.clone();
-        self.growing_assumptions(&mut out);
         for (a, st) in self.atom_state.iter().enumerate() {
-            if let AtomState::External(v) | AtomState::Growing(v) = st {
+            if let AtomState::External(v) = st {
                 match v {
                     ExternalValue::True => out.push(self.atom_lit[a]),
-                    ExternalValue::False if matches!(st, AtomState::External(_)) => {
-                        out.push(!self.atom_lit[a])
-                    }
+                    ExternalValue::False => out.push(!self.atom_lit[a]),
                     _ => {}
                 }
             }
@@ -398,7 +373,6 @@ impl Solver {
         on_model: &mut dyn FnMut(&Model) -> bool,
     ) -> SolveSummary {
         self.start_deadline();
-        self.refresh_growing();
         let lits = self.assumption_lits(assumptions);
         let optimize = !self.objective.is_empty() && self.config.opt_mode != OptMode::Ignore;
         if optimize {
@@ -439,7 +413,6 @@ impl Solver {
         on_model: &mut dyn FnMut(&Model) -> bool,
     ) -> SolveSummary {
         self.start_deadline();
-        self.refresh_growing();
         let lits = self.assumption_lits(assumptions);
         self.subset_minimal(atoms, &lits, on_model)
     }

@@ -73,9 +73,7 @@ impl Solver {
     /// being translated.
     fn droppable_true(&self, l: AtomLit) -> bool {
         let a = l.atom().get() as usize;
-        // A growing solver: a later step may close a cycle through any atom.
-        self.fact[a]
-            || (!self.is_growing_solver() && self.step_scc.get(a).is_none_or(|&c| c == NONE))
+        self.fact[a] || self.step_scc.get(a).is_none_or(|&c| c == NONE)
     }
 
     /// Builds the body literal of a conjunction; `None` if the body is false at the root.
@@ -236,33 +234,22 @@ impl Solver {
             }
         }
         let mut released = vec![false; n as usize + 1];
-        let growing = self.growing.is_some();
         for e in &p.externals {
             let a = e.atom.get() as usize;
-            if (supportable[a] && !growing) || released[a] {
+            if supportable[a] || released[a] {
                 continue;
             }
             match self.atom_state[a] {
-                AtomState::Open | AtomState::External(_) | AtomState::Growing(_) => {
+                AtomState::Open | AtomState::External(_) => {
                     self.ensure_atom_var(a);
                     if e.value == ExternalValue::Release {
                         // An external of an earlier step becomes a normal atom now; a
                         // new atom stays `Open` (a normal atom of this step).
                         released[a] = true;
                         self.release(e.atom);
-                    } else if growing {
-                        self.set_growing(a, e.value);
                     } else {
                         self.atom_state[a] = AtomState::External(e.value);
                     }
-                }
-                // A growing solver cannot give a defined atom the fact or choice of a
-                // value (`growing.rs`): the caller builds a new solver.
-                AtomState::Defined
-                    if growing
-                        && !matches!(e.value, ExternalValue::False | ExternalValue::Release) =>
-                {
-                    return Err(SolveError::Redefinition(e.atom));
                 }
                 AtomState::Defined => {}
             }
@@ -272,11 +259,7 @@ impl Solver {
         for r in &p.rules {
             for &h in &r.head {
                 let a = h.get() as usize;
-                // A growing solver lets a fact get rules (they change nothing).
-                if h.get() <= old
-                    && self.atom_state[a] == AtomState::Defined
-                    && !(growing && self.fact[a])
-                {
+                if h.get() <= old && self.atom_state[a] == AtomState::Defined {
                     return Err(SolveError::Redefinition(h));
                 }
                 has_rule[h.get() as usize] = true;
@@ -307,20 +290,8 @@ impl Solver {
                 }
             }
         }
-        // Positive dependency graph among the atoms with rules in this step (a growing
-        // solver takes the SCCs of all steps before each solve call instead, and
-        // cannot shift a disjunction, see `growing.rs`).
-        if growing
-            && p.rules
-                .iter()
-                .any(|r| r.kind == HeadKind::Disjunctive && r.head.len() > 1)
-        {
-            return Err(SolveError::Growing("a disjunctive head"));
-        }
+        // Positive dependency graph among the atoms with rules in this step.
         let graph = Csr::build(n as usize + 1, |edge| {
-            if growing {
-                return;
-            }
             for r in &p.rules {
                 for l in r.body.lits() {
                     if l.is_positive()
@@ -369,11 +340,11 @@ impl Solver {
                 continue;
             }
             // What the checks read of a body: the unfounded-set check the positive atoms
-            // of the supports of atoms on a positive cycle (of this step; of any step in
-            // a growing solver), the minimality check those of disjunctions, which are
-            // also shifted (from the body's literals).
+            // of the supports of atoms on a positive cycle of this step, the minimality
+            // check those of disjunctions, which are also shifted (from the body's
+            // literals).
             let multi = r.kind == HeadKind::Disjunctive && r.head.len() > 1;
-            let pos = growing || multi || r.head.iter().any(|h| scc[h.get() as usize] != NONE);
+            let pos = multi || r.head.iter().any(|h| scc[h.get() as usize] != NONE);
             let (body, desc, normal) = match &r.body {
                 Body::Normal(ls) => match self.normal_body(ls, pos, multi) {
                     Some((b, n, d)) => (b, d, n),
@@ -481,21 +452,14 @@ impl Solver {
             // earlier step).
             match self.atom_state[a] {
                 AtomState::External(_) if !supportable[a] => continue,
-                // Its support clause is added before the next solve call (`grown`).
-                AtomState::Growing(_) => continue,
                 _ => self.atom_state[a] = AtomState::Defined,
             }
             if !self.substituted[a] {
                 self.add_support_clause(a);
             }
         }
-        // The unfounded-set check on the non-trivial SCCs (in a growing solver, on
-        // those of all steps, before the next solve call).
-        if growing {
-            self.grown();
-        } else {
-            self.add_unfounded_check(&scc, n, None);
-        }
+        // The unfounded-set check on the non-trivial SCCs.
+        self.add_unfounded_check(&scc, n);
         self.step_scc.clear();
         if !non_hcf.is_empty() {
             let check = MinimalityCheck::new(self, &scc, p, non_hcf);
@@ -543,9 +507,7 @@ impl Solver {
             }
         }
         let candidate = |s: &Solver, a: usize| -> bool {
-            // A growing solver's check needs every atom's own supports (`growing.rs`).
-            !s.is_growing_solver()
-                && a as u32 > old
+            a as u32 > old
                 && s.atom_lit[a] == Lit::UNDEF
                 && count[a] == 1
                 && scc[a] == NONE
@@ -626,18 +588,9 @@ impl Solver {
     /// Releases an external atom: from now on it needs support like any atom.
     pub(crate) fn release(&mut self, atom: Atom) {
         let a = atom.get() as usize;
-        match self.atom_state[a] {
-            AtomState::External(_) => {
-                self.atom_state[a] = AtomState::Defined;
-                self.add_support_clause(a);
-            }
-            // Released in cumulative mode: false for good, its rules are gone.
-            AtomState::Growing(_) => {
-                self.atom_state[a] = AtomState::Defined;
-                let l = self.atom_lit[a];
-                self.sat.add_clause(&[!l]);
-            }
-            _ => {}
+        if let AtomState::External(_) = self.atom_state[a] {
+            self.atom_state[a] = AtomState::Defined;
+            self.add_support_clause(a);
         }
     }
 
@@ -667,14 +620,8 @@ impl Solver {
         }
     }
 
-    /// Adds the unfounded-set check of the non-trivial SCCs `scc`, acting only while
-    /// `guard` (if any) is true.
-    pub(crate) fn add_unfounded_check(
-        &mut self,
-        scc: &[u32],
-        n: u32,
-        guard: Option<Lit>,
-    ) -> Option<aspire_cdcl::PropId> {
+    /// Adds the unfounded-set check of the non-trivial SCCs `scc`.
+    fn add_unfounded_check(&mut self, scc: &[u32], n: u32) {
         let mut index = vec![u32::MAX; n as usize + 1];
         let mut atoms = Vec::new();
         for a in 1..=n as usize {
@@ -687,7 +634,7 @@ impl Solver {
             }
         }
         if atoms.is_empty() {
-            return None;
+            return;
         }
         let mut bodies: Vec<UfsBody> = Vec::new();
         // Body nodes are shared per SCC between rules with the same body literal *and*
@@ -751,10 +698,7 @@ impl Solver {
             b.preds.dedup();
         }
         self.ufs_atoms += atoms.len();
-        let mut check = Unfounded::new(atoms, bodies);
-        check.guard = guard;
-        let id = self.sat.add_propagator(Box::new(check));
-        self.ufs_props.push(id);
-        Some(id)
+        let check = Unfounded::new(atoms, bodies);
+        self.sat.add_propagator(Box::new(check));
     }
 }

@@ -47,8 +47,6 @@ use aspire_cdcl::{Assignment, Context, Lit, PRIORITY_UNFOUNDED, Propagator, Valu
 const NONE: u32 = u32::MAX;
 /// Marks the watch data of a weight-body literal.
 const EXT: u32 = 1 << 31;
-/// The watch data of a guard literal.
-const GUARD: u32 = u32::MAX;
 
 /// An atom of a non-trivial SCC.
 #[derive(Clone, Debug)]
@@ -153,10 +151,6 @@ pub(crate) struct Unfounded {
     stack: Vec<u32>,
     /// Number of unfounded sets found (statistics).
     pub(crate) found: u64,
-    /// A literal the check depends on (a growing solver's open literal, negated): the
-    /// check acts only while it is true, and every loop nogood names it, so that
-    /// retiring the literal retires the check with all it derived (`growing.rs`).
-    pub(crate) guard: Option<Lit>,
 }
 
 impl Unfounded {
@@ -176,7 +170,6 @@ impl Unfounded {
             reasons: Vec::new(),
             stack: Vec::new(),
             found: 0,
-            guard: None,
         };
         for b in 0..u.bodies.len() {
             for k in 0..u.bodies[b].heads.len() {
@@ -382,7 +375,6 @@ impl Unfounded {
                 }
             }
         }
-        out.extend(self.guard);
         out.sort_unstable();
         out.dedup();
         out
@@ -416,9 +408,6 @@ impl Propagator for Unfounded {
     }
 
     fn attach(&mut self, ctx: &mut Context<'_>) {
-        if let Some(g) = self.guard {
-            ctx.watch(g, GUARD);
-        }
         for b in 0..self.bodies.len() {
             ctx.watch(!self.bodies[b].lit, b as u32);
             if let Some(ws) = &self.bodies[b].weight {
@@ -433,9 +422,6 @@ impl Propagator for Unfounded {
     }
 
     fn notify(&mut self, _lit: Lit, data: u32) -> bool {
-        if data == GUARD {
-            return true;
-        }
         if data & EXT != 0 {
             let (b, pos) = self.ext[(data & !EXT) as usize];
             let ws = self.bodies[b as usize]
@@ -456,12 +442,6 @@ impl Propagator for Unfounded {
     }
 
     fn propagate(&mut self, ctx: &mut Context<'_>) {
-        // A guarded check waits for its guard (and is retired with it).
-        if let Some(g) = self.guard
-            && !ctx.assignment().is_true(g)
-        {
-            return;
-        }
         // After backtracking, parked atoms that are no longer false need a source again.
         if self.dirty {
             self.dirty = false;
