@@ -26,7 +26,7 @@
 //! earlier step is not that of the current program: a fresh solver is built from the
 //! live program (the union minus the pruned rules) at every solve call. Nothing learnt
 //! is kept, but what a release pruned is gone from the solver. The fact propagation the
-//! solver's program goes through is kept from call to call (`crate::facts`): what holds
+//! solver's program goes through is kept from call to call (`aspire_program::propagate::KeptLayer`): what holds
 //! whatever the externals' values follows each step and release, and each call
 //! propagates only its values on a copy. A release then *retires* the released atom's
 //! rules in place (found through the propagation's occurrence lists, not by a scan),
@@ -66,8 +66,8 @@
 //!   declaration and value, every release and closed definition (see its module).
 
 use crate::control::{Control, Error};
-use crate::facts::Facts;
 use aspire_base::HashMap;
+use aspire_program::propagate::{KeptLayer, LentProgram};
 use aspire_program::{Atom, External, ExternalValue, GroundProgram, HeadKind, Rule};
 use aspire_solve::Solver;
 use std::borrow::Cow;
@@ -87,7 +87,7 @@ pub(crate) struct Cumulative {
     pub(crate) build_time: std::time::Duration,
     /// The solver's fact propagation, kept from one solve call to the next
     /// (`None` until the first plain solver is built).
-    facts: Option<Facts>,
+    facts: Option<KeptLayer>,
     /// The rules of `live` retired by a release while `facts` follows the session:
     /// they stay in place, out of every solver, until the next compaction.
     retired: Vec<bool>,
@@ -343,7 +343,7 @@ impl Cumulative {
 
     /// A plain solver for the live program with the externals' current values: built
     /// from the live program with the rules of the values, after fact propagation (see
-    /// the `simplify` and `facts` modules: rules over atoms that ended up without
+    /// `aspire_program::propagate`: rules over atoms that ended up without
     /// rules, literals of atoms that became facts). A solver made before (`old`)
     /// lends the new one its memory.
     pub(crate) fn solver(
@@ -363,7 +363,7 @@ impl Cumulative {
     }
 
     /// The program a plain solver is built from, its unchanged parts lent by `live`.
-    fn lend(&mut self) -> crate::facts::Lent {
+    fn lend(&mut self) -> LentProgram {
         self.prepare();
         let values = self.sorted_values();
         let facts = self.facts.as_ref().expect("prepared");
@@ -378,7 +378,7 @@ impl Cumulative {
         if self.retired_count > 1024 && 2 * self.retired_count > self.live.rules.len() {
             self.compact();
         }
-        let facts = self.facts.get_or_insert_with(Facts::new);
+        let facts = self.facts.get_or_insert_with(KeptLayer::new);
         if facts.is_stale() {
             let mut external = vec![false; self.rules_of.len()];
             for &a in self.values.keys() {
@@ -557,8 +557,8 @@ impl Control {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::simplify::tests::{Rng, random_program};
-    use aspire_program::Body;
+    use aspire_program::propagate::{propagate, without_rules};
+    use aspire_program::{AtomLit, Body, WeightedLit};
 
     /// Whether the body of `r` is a plain conjunction.
     fn normal(r: &Rule) -> bool {
@@ -601,10 +601,90 @@ mod tests {
         assert!(!c.assign(atom(2), ExternalValue::True));
     }
 
+    /// A small deterministic generator (SplitMix64).
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> u64 {
+            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = self.0;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            z ^ (z >> 31)
+        }
+        fn below(&mut self, n: u64) -> u64 {
+            self.next() % n
+        }
+    }
+
+    /// A random program over `n` atoms (the generator of `aspire_program`'s propagation
+    /// test): facts, normal, choice, disjunctive and weight
+    /// rules, constraints, and externals of every value.
+    fn random_program(rng: &mut Rng, n: u32) -> GroundProgram {
+        let mut p = GroundProgram::new();
+        let atoms: Vec<Atom> = (0..n).map(|_| p.new_atom()).collect();
+        let pick = |rng: &mut Rng| atoms[rng.below(n as u64) as usize];
+        let body = |rng: &mut Rng| -> Vec<AtomLit> {
+            (0..rng.below(3))
+                .map(|_| {
+                    let a = pick(rng);
+                    if rng.below(3) == 0 { a.neg() } else { a.pos() }
+                })
+                .collect()
+        };
+        for _ in 0..rng.below(3 * n as u64) + 1 {
+            match rng.below(12) {
+                0..=1 => p.add_fact(pick(rng)),
+                2..=5 => {
+                    let (h, b) = (pick(rng), body(rng));
+                    p.add_normal(h, b);
+                }
+                6 => {
+                    let (h, b) = (vec![pick(rng), pick(rng)], body(rng));
+                    p.add_choice(h, b);
+                }
+                7 => {
+                    let (h, b) = (vec![pick(rng), pick(rng)], body(rng));
+                    p.add_rule(Rule::disjunctive(h, b));
+                }
+                8 => {
+                    let b = body(rng);
+                    if !b.is_empty() {
+                        p.add_constraint(b);
+                    }
+                }
+                9 => {
+                    let h = pick(rng);
+                    let lits: Vec<WeightedLit> = body(rng)
+                        .into_iter()
+                        .map(|lit| WeightedLit {
+                            lit,
+                            weight: rng.below(3) as i64 + 1,
+                        })
+                        .collect();
+                    let bound = rng.below(4) as i64;
+                    p.add_rule(Rule {
+                        kind: HeadKind::Disjunctive,
+                        head: vec![h],
+                        body: Body::Weight { bound, lits },
+                    });
+                }
+                _ => {
+                    let value = [
+                        ExternalValue::True,
+                        ExternalValue::False,
+                        ExternalValue::Free,
+                    ][rng.below(3) as usize];
+                    p.add_external(pick(rng), value);
+                }
+            }
+        }
+        p
+    }
+
     /// The program a plain solver is built from, computed from scratch: the live
     /// rules (the retired ones out) and the values' rules, after `simplify::propagate`.
     fn from_scratch(c: &Cumulative) -> GroundProgram {
-        let mut p = crate::simplify::without_rules(&c.live);
+        let mut p = without_rules(&c.live);
         p.rules = c
             .live
             .rules
@@ -623,7 +703,7 @@ mod tests {
                 ExternalValue::False | ExternalValue::Release => {}
             }
         }
-        crate::simplify::propagate(&p).into_owned()
+        propagate(&p).into_owned()
     }
 
     /// `p` with its rules as a set (sorted, without repeats): which rule of an atom
@@ -708,7 +788,7 @@ mod tests {
                 }
             }
             if solves > 0 {
-                let rebuilds = c.facts.as_ref().map_or(0, |f| f.rebuilds);
+                let rebuilds = c.facts.as_ref().map_or(0, |f| f.rebuilds());
                 later[usize::from(open)] += solves - 1;
                 extra[usize::from(open)] += rebuilds - 1;
             }
@@ -738,6 +818,6 @@ mod tests {
         let q = solver_program(&mut c);
         assert_eq!(normalised(q.clone()), normalised(from_scratch(&c)));
         assert_eq!(q.rules, vec![Rule::fact(atom(3))]);
-        assert_eq!(c.facts.as_ref().map(|f| f.rebuilds), Some(1));
+        assert_eq!(c.facts.as_ref().map(|f| f.rebuilds()), Some(1));
     }
 }

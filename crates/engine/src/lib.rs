@@ -7,10 +7,8 @@
 
 pub mod control;
 mod cumulative;
-mod facts;
 pub mod loader;
 mod models;
-mod simplify;
 mod solving;
 
 pub use aspire_ground::{Config as GroundConfig, Part};

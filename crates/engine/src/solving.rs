@@ -49,7 +49,7 @@ impl Control {
                 };
                 // The solver is built from the program after fact propagation (what
                 // later steps add goes to it as it is).
-                let simplified = crate::simplify::propagate(&program);
+                let simplified = aspire_program::propagate::propagate(&program);
                 let mut s = Solver::new(&simplified, &self.options.solve)
                     .map_err(|e| Error::Solve(e.to_string()))?;
                 s.set_time_limit(self.time_limit);

@@ -10,7 +10,10 @@
 //! - [`aspif`]: the aspif (version 1) reader and writer, cross-checked against clingo;
 //! - [`text`]: a deterministic readable form (like `gringo --text`) for snapshots and
 //!   the CLI's `--text`;
-//! - `symbol_parse`: [`SymbolTable::parse`], ground terms from text.
+//! - `symbol_parse`: [`SymbolTable::parse`], ground terms from text;
+//! - [`propagate`]: fact propagation, a pass over a ground program before a solver is
+//!   built from it (from scratch, or kept from one build to the next of a growing
+//!   program).
 //!
 //! The grounder (`aspire-ground`) builds it, the solver (`aspire-solve`) reads it, and
 //! aspif read/write lets clingo's gringo feed our solver and our grounder feed clasp.
@@ -18,6 +21,7 @@
 pub mod aspif;
 pub mod atom;
 pub mod program;
+pub mod propagate;
 pub mod rule;
 pub mod symbol;
 mod symbol_parse;

@@ -1,13 +1,14 @@
-//! Incremental fact propagation for a cumulative session.
+//! Kept fact propagation: [`super::propagate`] for a program that grows step by step,
+//! without starting from scratch at every solver build.
 //!
 //! # The idea
-//! A plain cumulative solve builds its solver from the live program after fact
-//! propagation (`crate::simplify`). Done from scratch, that propagation costs as much
-//! as a pass over every live rule with occurrence lists built anew, and a session's
-//! live program only grows: in the AIA agent's sessions most of what it finds at step
-//! k it found at step k-1 already (the history fixes the past, and the past keeps its
-//! rules). [`Facts`] keeps what is known *whatever the externals' values* from one
-//! solve call to the next, and each call starts from a copy of it:
+//! A multi-shot caller that builds a fresh solver for the union of its steps at every
+//! solve call (the engine's cumulative control) would run propagation from scratch at
+//! every build: a pass over every rule with occurrence lists built anew. But such a
+//! program only grows, and most of what propagation finds at step k it found at step
+//! k-1 already (in the AIA agent's steps, the history fixes the past, and the past
+//! keeps its rules). [`KeptLayer`] keeps what is known *whatever the externals' values*
+//! from one build to the next, and each build starts from a copy of it:
 //!
 //! - the kept layer: facts and what definite rules derive from them are true; an atom
 //!   that is not external and has no live rule is false (a released atom too); the
@@ -15,26 +16,26 @@
 //!   matched against the truths known, new atoms without rules are false), each
 //!   release (the atom is false, its rules are retired) and each closed definition
 //!   (the atom is no longer external), all of which only add truths;
-//! - per solve call ([`Facts::lend`]): the external values on top of a copy of the
-//!   kept layer (`True` a fact, `Free` without rules open, `Free` with rules a choice,
+//! - per build ([`KeptLayer::lend`]): the external values on top of a copy of the kept
+//!   layer (`True` a fact, `Free` without rules open, `Free` with rules a choice,
 //!   `False` and no rules false), propagated to a fixpoint; the output is the program
-//!   [`crate::simplify::propagate`] makes of the live program with the values' rules,
-//!   as a set of rules (the fixpoint does not depend on the order in which truths are
-//!   found, but which rule of an atom made it true, and so where its fact stands,
-//!   may; a test compares the two). The rules it leaves as they are are moved out of
-//!   the live program for the solver's build and moved back after ([`Lent`]).
+//!   [`super::propagate`] makes of the live program with the values' rules, as a set of
+//!   rules (the fixpoint does not depend on the order in which truths are found, but
+//!   which rule of an atom made it true, and so where its fact stands, may; a test
+//!   compares the two). The rules it leaves as they are are moved out of the live
+//!   program for the solver's build and moved back after ([`LentProgram`]).
 //!
 //! What would take a truth back (a rule for an atom the kept layer made false, an
 //! external declared over such an atom, the release of a true atom) makes the kept
-//! layer *stale*; the next solve call rebuilds it from the live rules, as
-//! [`Facts::rebuild`] does at a session's first call.
+//! layer *stale*; the next build rebuilds it from the live rules, as
+//! [`KeptLayer::rebuild`] does at the first one.
 //!
 //! The occurrence lists grow with the rules (one short list per literal and per head
-//! atom); the session's released rules stay in place as *retired* rules (the session
-//! compacts its rule vector now and then and rebuilds the kept layer then).
+//! atom); released rules stay in place as *retired* rules (the caller compacts its rule
+//! vector now and then and rebuilds the kept layer then).
 
-use crate::simplify::{Marks, Occurrences, Prop, Simplified, Truth, lit_index, simplified};
-use aspire_program::{Atom, Body, External, ExternalValue, GroundProgram, HeadKind, Rule};
+use super::fixpoint::{Marks, Occurrences, Prop, Simplified, Truth, lit_index, simplified};
+use crate::{Atom, Body, External, ExternalValue, GroundProgram, HeadKind, Rule};
 use smallvec::SmallVec;
 
 type List = SmallVec<[u32; 4]>;
@@ -55,44 +56,50 @@ impl Occurrences for Lists {
     }
 }
 
-/// The kept layer of a cumulative session's fact propagation (see the module doc).
+/// The kept layer of fact propagation over a growing program (see the module doc).
 #[derive(Debug, Default)]
-pub(crate) struct Facts {
+pub struct KeptLayer {
     lists: Lists,
     /// Atoms declared external and not released (never false for want of rules here).
     external: Vec<bool>,
     /// What is known; its rule marks cover the rules taken in so far (a prefix of the
-    /// session's rule vector).
+    /// caller's rule vector).
     marks: Marks,
     /// The atoms taken in so far (below it, an atom that is not external and has no
     /// rule is false).
     atoms: usize,
     /// The rules that may reach a solver: those alive or derived in the kept layer at
-    /// the last [`Facts::sift`], and every rule taken in since, in increasing order. A
+    /// the last [`KeptLayer::sift`], and every rule taken in since, in increasing order. A
     /// rule dead in the kept layer stays dead in every call's copy (the values only
-    /// add truths), so [`Facts::lend`] looks at these alone.
+    /// add truths), so [`KeptLayer::lend`] looks at these alone.
     candidates: Vec<u32>,
     /// Whether something took a truth back since the last rebuild.
     stale: bool,
     /// How many times the kept layer was built from all live rules.
-    pub(crate) rebuilds: u32,
+    rebuilds: u32,
 }
 
-impl Facts {
+impl KeptLayer {
     /// A kept layer to be built at the first solve call.
-    pub(crate) fn new() -> Facts {
-        Facts {
+    pub fn new() -> KeptLayer {
+        KeptLayer {
             stale: true,
-            ..Facts::default()
+            ..KeptLayer::default()
         }
     }
 
-    pub(crate) fn is_stale(&self) -> bool {
+    /// Whether the next build rebuilds the kept layer (see the module doc).
+    pub fn is_stale(&self) -> bool {
         self.stale
     }
 
+    /// How many times the kept layer was built from all live rules.
+    pub fn rebuilds(&self) -> u32 {
+        self.rebuilds
+    }
+
     /// Forget everything: the next solve call rebuilds.
-    pub(crate) fn make_stale(&mut self) {
+    pub fn make_stale(&mut self) {
         self.stale = true;
     }
 
@@ -117,16 +124,10 @@ impl Facts {
 
     /// Builds the kept layer from `rules` (the retired ones skipped) and the externals
     /// `external` (by atom).
-    pub(crate) fn rebuild(
-        &mut self,
-        atoms: usize,
-        rules: &[Rule],
-        retired: &[bool],
-        external: &[bool],
-    ) {
-        *self = Facts {
+    pub fn rebuild(&mut self, atoms: usize, rules: &[Rule], retired: &[bool], external: &[bool]) {
+        *self = KeptLayer {
             rebuilds: self.rebuilds + 1,
-            ..Facts::default()
+            ..KeptLayer::default()
         };
         self.grow(atoms, rules.len());
         self.external[..external.len()].copy_from_slice(external);
@@ -182,9 +183,9 @@ impl Facts {
         p.run();
     }
 
-    /// Takes in a grounding step: `rules` is the session's rule vector with the step's
-    /// rules at its end (its external declarations went to [`Facts::declare`]).
-    pub(crate) fn append(&mut self, atoms: usize, rules: &[Rule]) {
+    /// Takes in a grounding step: `rules` is the caller's rule vector with the step's
+    /// rules at its end (its external declarations went to [`KeptLayer::declare`]).
+    pub fn append(&mut self, atoms: usize, rules: &[Rule]) {
         if self.stale {
             return;
         }
@@ -194,14 +195,14 @@ impl Facts {
     }
 
     /// Drops from the candidates the rules the kept layer found dead.
-    pub(crate) fn sift(&mut self) {
+    pub fn sift(&mut self) {
         let m = &self.marks;
         self.candidates
             .retain(|&r| m.alive[r as usize] || m.derived[r as usize]);
     }
 
     /// `atom` is external (declared, or given a value).
-    pub(crate) fn declare(&mut self, atom: Atom) {
+    pub fn declare(&mut self, atom: Atom) {
         let i = atom.get() as usize;
         if self.stale || self.external.get(i) == Some(&true) {
             return;
@@ -215,7 +216,7 @@ impl Facts {
 
     /// `atom` is no longer external (its definition is closed): false if it has no
     /// rule.
-    pub(crate) fn close(&mut self, rules: &[Rule], atom: Atom) {
+    pub fn close(&mut self, rules: &[Rule], atom: Atom) {
         let i = atom.get() as usize;
         if self.stale || i >= self.external.len() {
             return;
@@ -229,16 +230,16 @@ impl Facts {
     }
 
     /// Whether releasing `atom` keeps the kept layer (it is not true there); the
-    /// release then goes through [`Facts::release`], [`Facts::retire`] and
-    /// [`Facts::changed`].
-    pub(crate) fn can_release(&self, atom: Atom) -> bool {
+    /// release then goes through [`KeptLayer::release`], [`KeptLayer::retire`] and
+    /// [`KeptLayer::changed`].
+    pub fn can_release(&self, atom: Atom) -> bool {
         !self.stale && self.marks.truth.get(atom.get() as usize) != Some(&Truth::True)
     }
 
     /// `atom` is released: false for good, before anything else (so that no rule
     /// makes it true on the way). Returns the rules that mention it in their head or
-    /// positive body, for the session to retire or change.
-    pub(crate) fn release(&mut self, rules: &[Rule], atom: Atom) -> Vec<u32> {
+    /// positive body, for the caller to retire or change.
+    pub fn release(&mut self, rules: &[Rule], atom: Atom) -> Vec<u32> {
         let i = atom.get() as usize;
         if i >= self.external.len() {
             // An atom the kept layer has not seen: it has no rules, and is not
@@ -262,14 +263,14 @@ impl Facts {
     }
 
     /// Rule `r` of `rules` is gone (retired by a release).
-    pub(crate) fn retire(&mut self, rules: &[Rule], r: usize) {
+    pub fn retire(&mut self, rules: &[Rule], r: usize) {
         let mut p = self.prop(rules);
         p.retire(r);
         p.run();
     }
 
     /// Rule `r` lost `atom` from its head (the release of `atom`).
-    pub(crate) fn changed(&mut self, rules: &[Rule], r: usize, atom: Atom) {
+    pub fn changed(&mut self, rules: &[Rule], r: usize, atom: Atom) {
         if self.marks.alive[r] {
             self.marks.supports[atom.get() as usize] -= 1;
         }
@@ -281,16 +282,16 @@ impl Facts {
     /// The solver's program for `live` (its rules those taken in, retired ones marked
     /// in `retired`) with the external values `values` (sorted by atom) and `rules_of`
     /// (the number of live rules of each atom): the live program with the values'
-    /// rules after fact propagation, as [`crate::simplify::propagate`] makes it. The
+    /// rules after fact propagation, as [`super::propagate`] makes it. The
     /// rules it leaves as they are, the minimize statements and the directives are
-    /// moved out of `live` (not copied) until [`Lent::give_back`].
-    pub(crate) fn lend(
+    /// moved out of `live` (not copied) until [`LentProgram::give_back`].
+    pub fn lend(
         &self,
         live: &mut GroundProgram,
         retired: &[bool],
         values: &[External],
         rules_of: &[u32],
-    ) -> Lent {
+    ) -> LentProgram {
         debug_assert!(!self.stale && self.marks.alive.len() == live.rules.len());
         let n = self.external.len();
         let mut m = self.marks.clone();
@@ -360,7 +361,7 @@ impl Facts {
                 out.rules.push(rule);
             }
         }
-        Lent {
+        LentProgram {
             program: out,
             moved,
         }
@@ -376,16 +377,17 @@ fn placeholder() -> Rule {
     }
 }
 
-/// A solver's program with parts moved out of the live program ([`Facts::lend`]).
-pub(crate) struct Lent {
-    pub(crate) program: GroundProgram,
+/// A solver's program with parts moved out of the live program ([`KeptLayer::lend`]).
+pub struct LentProgram {
+    /// The program to build the solver from.
+    pub program: GroundProgram,
     /// `(live index, program index)` of each rule moved out of the live program.
     moved: Vec<(u32, u32)>,
 }
 
-impl Lent {
+impl LentProgram {
     /// Moves the lent parts back into `live`.
-    pub(crate) fn give_back(mut self, live: &mut GroundProgram) {
+    pub fn give_back(mut self, live: &mut GroundProgram) {
         for (r, o) in self.moved {
             live.rules[r as usize] =
                 std::mem::replace(&mut self.program.rules[o as usize], placeholder());
