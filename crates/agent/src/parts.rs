@@ -16,7 +16,7 @@
 //!   `V = aspire_k`; AIA statements that use a predicate defined there (`has_intention`)
 //!   follow them unchanged. `current_step(aspire_k)` is an *external* of the part, set
 //!   true for the step and released afterwards, so the rules of earlier steps drop out
-//!   (cumulative mode of the engine, see `aspire_engine`'s `cumulative` module). The
+//!   (`aspire_engine::Cumulative`). The
 //!   names of CR-rules get the step as an extra argument, so that an application at
 //!   step k and one at step k+1 are different atoms with one cost each;
 //! - `past(aspire_i)`: the AIA rules `h :- current_step(V), I < V, B.` in which `V`

@@ -2,8 +2,7 @@
 //! new (issue 8, "Fast, because each step reuses the last").
 //!
 //! The mind program is split into parts once per scenario ([`crate::parts`]). A
-//! [`Session`] owns a cumulative-mode [`Control`] (see `aspire_engine`'s `cumulative`
-//! module). At reasoning step k it
+//! [`Session`] owns an [`aspire_engine::Cumulative`]. At reasoning step k it
 //!
 //! 1. adds the history recorded since its last call as the facts of a fresh part,
 //! 2. grounds that part, `step(t)` for every time step not grounded yet up to the
@@ -26,13 +25,13 @@
 //! session and grounds in it what the next step needs ([`Session::start`]: the
 //! history, the time steps up to the next step's horizon, the past steps, not the now
 //! part of the step decided one-shot; then the engine's fact propagation,
-//! `Control::prepare_solve`); the next call joins the thread and goes on with the
+//! `Cumulative::prepare_solve`); the next call joins the thread and goes on with the
 //! session. The decision of that step is the one-shot reasoner's (where several answer
 //! sets are optimal, the two reasoners may break the tie differently; each is
 //! deterministic).
 //!
 //! Once a step is grounded, the second thread grounds the time step the next one adds
-//! while the session's solving half (`Control::lend_solver`) solves this one, and takes
+//! while the session's solving half (`Cumulative::lend_solver`) solves this one, and takes
 //! it into the session's program while the robot acts and observes
 //! ([`Config::ground_ahead`]). A call that has to wait for the second thread counts the
 //! wait in its latency ([`StepStats::latency`]).
@@ -44,7 +43,7 @@ use crate::domain::Knowledge;
 use crate::history::History;
 use crate::parts::{self, Split};
 use crate::reason::{self, Decision, StepStats};
-use aspire_engine::{Control, ExternalValue, Options, Part, Symbol, SymbolRef};
+use aspire_engine::{Cumulative, ExternalValue, Options, Part, Symbol, SymbolRef};
 use std::collections::BTreeSet;
 use std::fmt::Write as _;
 use std::sync::Arc;
@@ -81,7 +80,7 @@ pub struct Config {
     pub background_start: bool,
     /// In incremental mode, ground the next step's new time step (`step(t)` for the
     /// horizon of step k+1) in a second thread while step k solves (its solving half
-    /// lent, `aspire_engine::Control::lend_solver`); the call waits for the thread
+    /// lent, `aspire_engine::Cumulative::lend_solver`); the call waits for the thread
     /// after its search if the grounding is not done
     /// ([`StepStats::wait`](crate::reason::StepStats)), and the thread takes the step
     /// into the session's program while the robot acts (the next call waits for that
@@ -350,7 +349,7 @@ impl std::fmt::Debug for Worker {
 /// One incremental grounding and solving session.
 #[derive(Debug)]
 pub struct Session {
-    ctl: Control,
+    ctl: Cumulative,
     max_len: u32,
     /// The activity names are `1..=max_name`.
     max_name: u32,
@@ -384,8 +383,7 @@ impl Session {
             ],
             ..Options::default()
         };
-        let mut ctl = Control::with_symbols(options, split.symbols.clone());
-        ctl.set_cumulative(true);
+        let mut ctl = Cumulative::with_symbols(options, split.symbols.clone());
         ctl.add_ast(&split.program);
         ctl.add_text("<mind parts>", split.declarations);
         Session {
@@ -408,13 +406,13 @@ impl Session {
     /// reasoning step gives them rules (the AIA rules define the agent's occurrences and
     /// the impossibilities from the current step on, the history of a past step is
     /// grounded once), so the engine's solver can fix their consequences for good
-    /// (`Control::close_external`; the plain solver's fact propagation keeps what
-    /// follows from them from step to step, see `aspire_engine`'s `facts` module).
+    /// (`Cumulative::close_external`; the kept fact propagation keeps what follows from
+    /// them from step to step, `aspire_program::propagate::KeptLayer`).
     /// Occurrences of exogenous actions stay open: each step's diagnosis (rule 39) may
     /// assume them at any past step.
     fn close_past(&mut self, exogenous_actions: &BTreeSet<String>, k: u32) {
-        let names = &self.ctl.program().atom_names;
-        let t = self.ctl.symbols();
+        let names = &self.ctl.control().program().atom_names;
+        let t = self.ctl.control().symbols();
         for &(_, s) in &names[self.scanned..] {
             if let SymbolRef::Fun {
                 name,
@@ -493,10 +491,11 @@ impl Session {
         if parts.is_empty() {
             return Ok(());
         }
-        self.ctl.ground_parts(&parts).map(|_| ()).map_err(|e| {
+        self.ctl.ground_parts(&parts).map_err(|e| {
+            let ctl = self.ctl.control();
             format!(
                 "grounding ahead of step {k}: {e}\n{}",
-                self.ctl.diagnostics().render(self.ctl.sources())
+                ctl.diagnostics().render(ctl.sources())
             )
         })
     }
@@ -571,9 +570,10 @@ impl Session {
             });
         }
         if let Err(e) = self.ctl.ground_parts(&parts) {
+            let ctl = self.ctl.control();
             return Err(format!(
                 "reasoning at step {k}: {e}\n{}",
-                self.ctl.diagnostics().render(self.ctl.sources())
+                ctl.diagnostics().render(ctl.sources())
             ));
         }
         self.close_past(exogenous_actions, k);
@@ -634,9 +634,10 @@ impl Session {
         mut stats: StepStats,
         k: u32,
     ) -> Decision {
-        stats.atoms = self.ctl.program().atom_count;
+        let ctl = self.ctl.control();
+        stats.atoms = ctl.program().atom_count;
         stats.rules = self.ctl.live_rules();
-        let best = best.map(|m| (self.ctl.shown(&m), m.costs));
-        reason::read(&self.ctl, knowledge, best, stats, k)
+        let best = best.map(|m| (ctl.shown(&m), m.costs));
+        reason::read(ctl, knowledge, best, stats, k)
     }
 }

@@ -1,6 +1,6 @@
 //! `Control`: load, ground and solve, in one or many steps.
 //!
-//! A [`Control`] owns everything a session needs: the source files, the symbol table
+//! A [`Control`] owns everything a run needs: the source files, the symbol table
 //! (shared by parser, grounder and output), the grounder's state, the accumulated ground
 //! program, and the solver. The life of a one-shot call is
 //!
@@ -8,9 +8,13 @@
 //! load files ──▶ ground (the `base` part) ──▶ solve ──▶ models as shown symbols
 //! ```
 //!
-//! and a multi-shot user (clingo's `Control` API; the agent) repeats `add` / `ground` /
+//! and a multi-shot user (clingo's `Control` API) repeats `add` / `ground` /
 //! `assign_external` / `solve`: the grounder keeps its domains and atom numbers, each
-//! `ground` call yields only new rules, and the solver receives them as an increment.
+//! `ground` call yields only new rules, and the solver receives them as an increment
+//! (clingo's semantics: an atom gets rules in one step only, unless it is external
+//! until then). A caller that needs every solve call to see the union of all steps,
+//! with atoms of earlier steps getting rules later, uses [`crate::Cumulative`], which
+//! grounds with a `Control` and solves in its own way.
 //!
 //! # Example
 //! ```
@@ -35,7 +39,7 @@ use aspire_program::{Atom, GroundProgram, Symbol, SymbolTable};
 use aspire_solve::{SolveConfig, Solver};
 use std::fmt;
 
-/// Options of a session.
+/// Options of a control.
 #[derive(Clone, Debug)]
 pub struct Options {
     /// `-c name=term`, in order (later ones win).
@@ -72,8 +76,9 @@ pub enum Error {
     Ground,
     /// The ground program is not acceptable to the solver.
     Solve(String),
-    /// The session's solving half is lent out ([`Control::lend_solver`]): solving and
-    /// changing externals wait until it is back.
+    /// A cumulative control's solving half is lent out
+    /// ([`crate::Cumulative::lend_solver`]): solving and changing externals wait until
+    /// it is back.
     Lent,
 }
 
@@ -83,14 +88,14 @@ impl fmt::Display for Error {
             Error::Parse => f.write_str("parsing failed"),
             Error::Ground => f.write_str("grounding stopped because of errors"),
             Error::Solve(m) => write!(f, "solving failed: {m}"),
-            Error::Lent => f.write_str("the session's solver is lent out"),
+            Error::Lent => f.write_str("the solver is lent out"),
         }
     }
 }
 
 impl std::error::Error for Error {}
 
-/// A grounding and solving session.
+/// Grounding and solving, in one or many steps (see the module documentation).
 pub struct Control {
     pub(crate) options: Options,
     pub(crate) sources: SourceMap,
@@ -101,10 +106,12 @@ pub struct Control {
     added: usize,
     grounder: Grounder,
     consts_defined: bool,
-    /// Every statement grounded so far (all steps).
+    /// Every statement grounded so far (all steps); in a [`crate::Cumulative`], all but
+    /// the rules, which its live program keeps.
     pub(crate) program: GroundProgram,
-    /// The statements of the last `ground` call not yet given to the solver.
-    pub(crate) pending: GroundProgram,
+    /// The statements grounded since the solver last received any: the increment of
+    /// the next solve call.
+    pub(crate) increment: GroundProgram,
     pub(crate) solver: Option<Solver>,
     /// The atom of each named symbol.
     pub(crate) atom_index: HashMap<Symbol, Atom>,
@@ -114,13 +121,6 @@ pub struct Control {
     pub(crate) time_limit: Option<std::time::Duration>,
     /// The `#const` statements seen so far: name, printed value, `[override]`.
     const_decls: Vec<(String, String, bool)>,
-    /// Cumulative multi-shot mode (see [`crate::cumulative`]), when on.
-    pub(crate) cumulative: Option<crate::cumulative::Cumulative>,
-    /// Whether the solving half (`cumulative` and `solver`) is lent out.
-    pub(crate) lent: bool,
-    /// Grounding steps made while the solving half was lent, not yet part of the
-    /// program ([`Control::absorb`]).
-    pub(crate) held: Vec<GroundProgram>,
 }
 
 impl fmt::Debug for Control {
@@ -134,7 +134,7 @@ impl fmt::Debug for Control {
 }
 
 impl Control {
-    /// A session whose symbol table starts as `symbols` (so that ASTs built against it,
+    /// A control whose symbol table starts as `symbols` (so that ASTs built against it,
     /// for instance by the AL front end, can be added with [`Control::add_ast`]).
     pub fn with_symbols(options: Options, symbols: SymbolTable) -> Control {
         let mut c = Control::new(options);
@@ -142,7 +142,7 @@ impl Control {
         c
     }
 
-    /// A session with the given options.
+    /// A control with the given options.
     pub fn new(mut options: Options) -> Control {
         options.solve.models = options.models;
         Control {
@@ -155,15 +155,12 @@ impl Control {
             added: 0,
             consts_defined: false,
             program: GroundProgram::new(),
-            pending: GroundProgram::new(),
+            increment: GroundProgram::new(),
             solver: None,
             atom_index: HashMap::new(),
             fed_asts: Vec::new(),
             const_decls: Vec::new(),
             time_limit: None,
-            cumulative: None,
-            lent: false,
-            held: Vec::new(),
         }
     }
 
@@ -190,7 +187,7 @@ impl Control {
         );
     }
 
-    /// Adds a parsed program (its names must be interned in this session's symbol
+    /// Adds a parsed program (its names must be interned in this control's symbol
     /// table, see [`Control::with_symbols`]).
     pub fn add_ast(&mut self, program: &aspire_syntax::ast::Program) {
         self.fed_asts.push(program.clone());
@@ -231,8 +228,8 @@ impl Control {
         self.diagnostics.has_errors()
     }
 
-    /// Everything grounded so far; in cumulative mode without the rules, which the
-    /// session keeps in its live program (see [`Control::live_rules`]).
+    /// Everything grounded so far (in a [`crate::Cumulative`], without the rules: see
+    /// [`crate::Cumulative::control`]).
     pub fn program(&self) -> &GroundProgram {
         &self.program
     }
@@ -379,78 +376,58 @@ impl Control {
     }
 
     /// Grounds the given program parts (with their parameters) of everything loaded so
-    /// far; the result is the increment of this call.
-    ///
-    /// While the solving half is lent ([`Control::lend_solver`]), the increment is held
-    /// back: the program, the atoms by symbol and the solver's program take it in at
-    /// [`Control::absorb`] (or the next call that grounds, solves or sets an external).
+    /// far; the result is the increment the next solve call hands to the solver (this
+    /// call's statements, and those of earlier calls since the last solve call).
     pub fn ground_parts(&mut self, parts: &[Part]) -> Result<&GroundProgram, Error> {
+        let delta = self.ground_step(parts)?;
+        Ok(self.take_in(delta))
+    }
+
+    /// Grounds `parts` of everything loaded so far: the new statements, not yet part of
+    /// the program.
+    pub(crate) fn ground_step(&mut self, parts: &[Part]) -> Result<GroundProgram, Error> {
         self.feed()?;
-        let delta = self
-            .grounder
+        self.grounder
             .ground(parts, &mut self.symbols, &mut self.diagnostics)
-            .map_err(|_| Error::Ground)?;
-        if self.lent {
-            self.held.push(delta);
-            return Ok(self.held.last().expect("just pushed"));
-        }
-        self.absorb();
-        self.take_in(delta)
+            .map_err(|_| Error::Ground)
     }
 
-    /// Takes in the grounding steps made while the solving half was lent (see
-    /// [`Control::lend_solver`]); nothing to do otherwise, or while it is still lent.
-    pub fn absorb(&mut self) {
-        if self.lent {
-            return;
-        }
-        for delta in std::mem::take(&mut self.held) {
-            let _ = self.take_in(delta);
-        }
-    }
-
-    /// Makes a grounding step part of the session.
-    fn take_in(&mut self, delta: GroundProgram) -> Result<&GroundProgram, Error> {
-        for &(a, s) in &delta.atom_names {
-            self.atom_index.insert(s, a);
-        }
-        if self.cumulative.is_none()
-            && self.solver.is_none()
-            && self.pending.is_empty()
+    /// Makes a grounding step part of the program and of the next increment.
+    fn take_in(&mut self, delta: GroundProgram) -> &GroundProgram {
+        self.index_atoms(&delta);
+        if self.solver.is_none()
+            && self.increment.is_empty()
             && self.program.is_empty()
             && self.program.atom_count == 0
         {
-            // The first call of a session without a solver (every one-shot run): the
-            // solver will be built from `program`, which is this delta, so it is moved
-            // there and not copied into `pending` as well.
+            // The first call without a solver (every one-shot run): the solver will be
+            // built from `program`, which is this delta, so it is moved there and not
+            // copied into `increment` as well.
             append_owned(&mut self.program, delta);
-            return Ok(&self.program);
+            return &self.program;
         }
-        if let Some(c) = &mut self.cumulative {
-            // The session keeps the rules live; the program takes the rest.
-            let mut delta = delta;
-            c.append(&mut delta);
-            append_owned(&mut self.program, delta);
-        } else {
-            append(&mut self.program, &delta);
-            append_owned(&mut self.pending, delta);
+        append(&mut self.program, &delta);
+        append_owned(&mut self.increment, delta);
+        &self.increment
+    }
+
+    /// Makes a grounding step whose rules a [`crate::Cumulative`] keeps part of the
+    /// program (its atoms by symbol, everything but the rules), bypassing the solver.
+    pub(crate) fn record(&mut self, delta: GroundProgram) {
+        self.index_atoms(&delta);
+        append_owned(&mut self.program, delta);
+    }
+
+    fn index_atoms(&mut self, delta: &GroundProgram) {
+        for &(a, s) in &delta.atom_names {
+            self.atom_index.insert(s, a);
         }
-        Ok(self.pending_ref())
     }
 
     /// Adds a ground program directly (aspif input): it bypasses the grounder and is
     /// handed to the solver at the next solve call.
     pub fn add_ground(&mut self, program: GroundProgram) {
-        if self.lent {
-            self.held.push(program);
-            return;
-        }
-        self.absorb();
-        let _ = self.take_in(program);
-    }
-
-    pub(crate) fn pending_ref(&self) -> &GroundProgram {
-        &self.pending
+        self.take_in(program);
     }
 }
 
@@ -460,7 +437,7 @@ fn append(acc: &mut GroundProgram, delta: &GroundProgram) {
 }
 
 /// Appends the statements of `delta` to `acc`, moving them (a ground call's delta goes
-/// to the solver's pending program this way, so that it is copied once, not twice).
+/// to the solver's increment this way, so that it is copied once, not twice).
 fn append_owned(acc: &mut GroundProgram, delta: GroundProgram) {
     let GroundProgram {
         atom_count,
@@ -567,7 +544,7 @@ mod tests {
 
     #[test]
     fn a_control_can_move_to_another_thread() {
-        // The agent grounds a new session in a second thread.
+        // A caller may ground in a second thread (the agent does).
         fn send<T: Send>() {}
         send::<Control>();
     }

@@ -1,5 +1,5 @@
-//! Solving in a session: the solver kept current with everything grounded, externals,
-//! solve calls (plain and ⊆-minimal), interrupts and time limits.
+//! Solving with a [`Control`]: the solver kept current with everything grounded,
+//! externals, solve calls (plain and ⊆-minimal), interrupts and time limits.
 //!
 //! The solver is built on the first solve call from the accumulated ground program and
 //! then receives each later grounding step as an increment (`Solver::add_program`).
@@ -13,22 +13,11 @@ use aspire_solve::{Model, SolveSummary, Solver};
 impl Control {
     /// Makes the solver current with everything grounded so far.
     fn sync_solver(&mut self) -> Result<&mut Solver, Error> {
-        if self.lent {
-            return Err(Error::Lent);
-        }
-        self.absorb();
-        if self.cumulative.is_some() {
-            self.no_cr_subset()?;
-        }
-        if let Some(c) = &mut self.cumulative {
-            // Cumulative mode: a fresh solver for the live program at every call.
-            return c.synced(&mut self.solver, &self.options.solve, self.time_limit);
-        }
-        let pending = std::mem::take(&mut self.pending);
+        let increment = std::mem::take(&mut self.increment);
         match &mut self.solver {
             Some(s) => {
-                if !pending.is_empty() || pending.atom_count > s.num_atoms() {
-                    s.add_program(&pending)
+                if !increment.is_empty() || increment.atom_count > s.num_atoms() {
+                    s.add_program(&increment)
                         .map_err(|e| Error::Solve(e.to_string()))?;
                 }
             }
@@ -62,19 +51,19 @@ impl Control {
     /// Sets the truth value of an external atom (by symbol) for later solve calls.
     /// Returns `false` if the symbol is not a ground atom of the program.
     pub fn assign_external(&mut self, atom: Symbol, value: ExternalValue) -> Result<bool, Error> {
-        if self.lent {
-            return Err(Error::Lent);
-        }
-        self.absorb();
         let Some(a) = self.atom_of(atom) else {
             return Ok(false);
         };
-        if let Some(c) = &mut self.cumulative {
-            return Ok(c.assign(a, value));
-        }
         let s = self.sync_solver()?;
         s.assign_external(a, value);
         Ok(true)
+    }
+
+    /// Releases an external atom for good (by symbol): it is a normal atom from now on,
+    /// false unless a rule derives it. Returns `false` if the symbol is not a ground
+    /// atom of the program.
+    pub fn release_external(&mut self, atom: Symbol) -> Result<bool, Error> {
+        self.assign_external(atom, ExternalValue::Release)
     }
 
     /// Solves under `assumptions`; `on_model` sees each model and returns `false` to stop.
@@ -85,7 +74,7 @@ impl Control {
     ) -> Result<SolveSummary, Error> {
         self.sync_solver()?;
         // The solver is moved out for the call so that the callback can read the
-        // session (symbols, output table) through `&Control`.
+        // control (symbols, output table) through `&Control`.
         let mut solver = self.solver.take().expect("sync_solver created the solver");
         let summary = {
             let this: &Control = self;

@@ -1,34 +1,34 @@
-//! Differential test of cumulative multi-shot solving (`Control::set_cumulative`):
-//! after every step of a random sequence of steps (each one adds facts and rules in a
-//! part of its own, grounds it, switches guard externals on, off, free, or releases
-//! them), the answer sets of the session equal those of a fresh one-shot `Control` over
+//! Differential test of cumulative multi-shot solving (`Cumulative`): after every step
+//! of a random sequence of steps (each one adds facts and rules in a part of its own,
+//! grounds it, switches guard externals on, off, free, or releases them), the answer
+//! sets of the cumulative control equal those of a fresh one-shot `Control` over
 //! the same accumulated statements, with each guard replaced by what its value means
 //! (`True`: a fact, `Free`: a choice, `False` or released: nothing).
 //!
 //! Two generators, any rules (positive cycles within and across steps) and rules
 //! without positive cycles, each with and without weak constraints (then the optimal
-//! models and their costs must agree). The session's solver is built at every call
-//! from the live program, its fact propagation kept from call to call. A third setting
-//! leaves one predicate undeclared, so that normal atoms get rules in several steps,
-//! and closes the definitions of external atoms now and then; it compares the sessions
-//! that close with one that does not (closing changes no answer set).
+//! models and their costs must agree). The solver is built at every call from the live
+//! program, its fact propagation kept from call to call. A third setting leaves one
+//! predicate undeclared, so that normal atoms get rules in several steps, and closes
+//! the definitions of external atoms now and then; it compares the controls that close
+//! with one that does not (closing changes no answer set).
 //!
-//! A second session solves as the AIA agent does: from its second step on, it lends
-//! its solving half (`Control::lend_solver`), grounds the step while the half is out
+//! One of the controls solves as the AIA agent does: from its second step on, it lends
+//! its solving half (`Cumulative::lend_solver`), grounds the step while the half is out
 //! (held back), checks that the half still solves the program of the step before and
-//! that the session refuses to solve or set externals meanwhile, and takes the step
+//! that the control refuses to solve or set externals meanwhile, and takes the step
 //! in when the half is back.
 
 mod support;
 
-use aspire_engine::{Control, Error, ExternalValue, Symbol};
-use support::{Rng, all_models, answers, answers_of, part};
+use aspire_engine::{Control, Cumulative, Error, ExternalValue, Symbol, SymbolTable};
+use support::{Rng, all_models, answers, answers_of, cumulative_answers, part};
 
 const PREDS: [&str; 3] = ["p", "q", "r"];
 
 /// The statements every program starts with: the domain and what is shown.
 const BASE: &str = "d(1..3).\n#show p/1. #show q/1. #show r/1.\n";
-/// The session also declares the open predicates external, so that the rules of any
+/// The cumulative controls also declare the open predicates external, so that the rules of any
 /// step see their atoms (and keep `not p(X)`) even when only a later step defines them.
 const OPEN: &str = "#external p(X) : d(X). #external q(X) : d(X). #external r(X) : d(X).\n";
 
@@ -121,15 +121,14 @@ fn one_shot(statements: &[String], guards: &[ExternalValue]) -> Vec<String> {
     answers(&mut ctl)
 }
 
-fn guard(ctl: &mut Control, j: usize) -> Symbol {
-    ctl.symbols_mut()
-        .function_str("g", &[Symbol::int(j as i32)], false)
+fn guard(symbols: &mut SymbolTable, j: usize) -> Symbol {
+    symbols.function_str("g", &[Symbol::int(j as i32)], false)
 }
 
-/// Runs one random session; returns the number of solve calls. With `kind.closed` only
+/// Runs one random sequence of steps; returns the number of solve calls. With `kind.closed` only
 /// `p` and `q` are declared external, so that `r` gets rules in several steps as a
 /// normal atom; the grounder then treats a `not r(X)` before any rule for `r` as true,
-/// which one-shot grounding does not, and the reference is a session that closes no
+/// which one-shot grounding does not, and the reference is a control that closes no
 /// definition instead.
 fn run(seed: u64, kind: Kind) -> u32 {
     let mut rng = Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
@@ -139,12 +138,11 @@ fn run(seed: u64, kind: Kind) -> u32 {
         OPEN
     };
     let mut ctls = [
-        Control::new(all_models()),
-        Control::new(all_models()),
-        Control::new(all_models()),
+        Cumulative::new(all_models()),
+        Cumulative::new(all_models()),
+        Cumulative::new(all_models()),
     ];
     for ctl in &mut ctls {
-        ctl.set_cumulative(true);
         ctl.add_text("base.lp", &format!("{BASE}{open}"));
         ctl.ground().expect("base grounds");
     }
@@ -168,13 +166,13 @@ fn run(seed: u64, kind: Kind) -> u32 {
             .then(|| ctls[2].lend_solver().expect("lends"));
         for ctl in &mut ctls {
             ctl.add_text(&format!("s{i}.lp"), &text);
-            let p = part(ctl, &format!("s{i}"), Vec::new());
+            let p = part(ctl.symbols_mut(), &format!("s{i}"), Vec::new());
             ctl.ground_parts(&[p]).expect("the step grounds");
         }
         if let Some(mut h) = half.take() {
             let ctl = &mut ctls[2];
             assert_eq!(ctl.solve(&[], &mut |_, _| true).err(), Some(Error::Lent));
-            let g = guard(ctl, i);
+            let g = guard(ctl.symbols_mut(), i);
             assert_eq!(
                 ctl.assign_external(g, ExternalValue::True).err(),
                 Some(Error::Lent)
@@ -187,7 +185,7 @@ fn run(seed: u64, kind: Kind) -> u32 {
             .expect("the lent half solves");
             ctl.restore_solver(h);
             assert_eq!(
-                Some(answers_of(ctl, &models)),
+                Some(answers_of(ctl.control(), &models)),
                 before,
                 "lent: seed {seed}, step {i} ({kind:?}), the program before the step"
             );
@@ -213,7 +211,7 @@ fn run(seed: u64, kind: Kind) -> u32 {
                 }
             };
             for ctl in &mut ctls {
-                let g = guard(ctl, j);
+                let g = guard(ctl.symbols_mut(), j);
                 assert!(
                     ctl.assign_external(g, v).expect("assigns"),
                     "g({j}) is an atom"
@@ -231,15 +229,15 @@ fn run(seed: u64, kind: Kind) -> u32 {
                 ctl.close_external(a);
             }
         }
-        let unclosed = answers(&mut ctls[0]);
-        let plain = answers(&mut ctls[1]);
-        let lent = answers(&mut ctls[2]);
+        let unclosed = cumulative_answers(&mut ctls[0]);
+        let plain = cumulative_answers(&mut ctls[1]);
+        let lent = cumulative_answers(&mut ctls[2]);
         let want = if kind.closed {
             unclosed.clone()
         } else {
             one_shot(&statements, &guards)
         };
-        // Each session (its fact propagation kept from call to call) against the
+        // Each control (its fact propagation kept from call to call) against the
         // reference.
         for (what, answer) in [("unclosed", &unclosed), ("plain", &plain), ("lent", &lent)] {
             assert_eq!(
@@ -251,7 +249,11 @@ fn run(seed: u64, kind: Kind) -> u32 {
         }
         // A second call without changes sees the same answer sets.
         if rng.below(4) == 0 {
-            assert_eq!(answers(&mut ctls[1]), plain, "seed {seed}, step {i}, again");
+            assert_eq!(
+                cumulative_answers(&mut ctls[1]),
+                plain,
+                "seed {seed}, step {i}, again"
+            );
             solves += 1;
         }
         before = Some(plain);
@@ -260,14 +262,14 @@ fn run(seed: u64, kind: Kind) -> u32 {
     solves
 }
 
-/// Runs 300 sessions of `kind` and prints the number of solve calls.
-fn sessions(kind: Kind) {
+/// Runs 300 random sequences of `kind` and prints the number of solve calls.
+fn sequences(kind: Kind) {
     let solves: u32 = (0..300).map(|seed| run(seed, kind)).sum();
     println!("{kind:?}: {solves} solve calls");
 }
 
 #[test]
-fn cumulative_sessions_equal_one_shot_grounding() {
+fn cumulative_controls_equal_one_shot_grounding() {
     for acyclic in [false, true] {
         for optimize in [false, true] {
             let kind = Kind {
@@ -275,7 +277,7 @@ fn cumulative_sessions_equal_one_shot_grounding() {
                 optimize,
                 closed: false,
             };
-            sessions(kind);
+            sequences(kind);
         }
     }
 }
@@ -283,7 +285,7 @@ fn cumulative_sessions_equal_one_shot_grounding() {
 #[test]
 fn closed_definitions_and_normal_atoms_defined_in_several_steps() {
     for optimize in [false, true] {
-        sessions(Kind {
+        sequences(Kind {
             acyclic: false,
             optimize,
             closed: true,
@@ -293,42 +295,41 @@ fn closed_definitions_and_normal_atoms_defined_in_several_steps() {
 
 #[test]
 fn a_released_guard_retracts_its_rules() {
-    let mut ctl = Control::new(all_models());
-    ctl.set_cumulative(true);
+    let mut ctl = Cumulative::new(all_models());
     ctl.add_text(
         "t.lp",
         "#external a(X) : X = 1..2.\n#program now(k).\n#external g(k).\na(k) :- g(k).\n#show a/1.",
     );
     ctl.ground().expect("grounds");
-    let p = part(&mut ctl, "now", vec![Symbol::int(1)]);
+    let p = part(ctl.symbols_mut(), "now", vec![Symbol::int(1)]);
     ctl.ground_parts(&[p]).expect("grounds");
-    let g1 = guard(&mut ctl, 1);
+    let g1 = guard(ctl.symbols_mut(), 1);
     ctl.assign_external(g1, ExternalValue::True)
         .expect("assigns");
-    assert_eq!(answers(&mut ctl), ["a(1)"]);
+    assert_eq!(cumulative_answers(&mut ctl), ["a(1)"]);
     // Step 2 redefines nothing of step 1, but a(2) gets its rule only now.
-    let p = part(&mut ctl, "now", vec![Symbol::int(2)]);
+    let p = part(ctl.symbols_mut(), "now", vec![Symbol::int(2)]);
     ctl.ground_parts(&[p]).expect("grounds");
-    let g2 = guard(&mut ctl, 2);
+    let g2 = guard(ctl.symbols_mut(), 2);
     ctl.release_external(g1).expect("releases");
     ctl.assign_external(g2, ExternalValue::True)
         .expect("assigns");
-    assert_eq!(answers(&mut ctl), ["a(2)"]);
+    assert_eq!(cumulative_answers(&mut ctl), ["a(2)"]);
     assert_eq!(ctl.live_rules(), 1, "the rule of g(1) is pruned");
 }
 
 #[test]
-fn switching_cumulative_mode_off_gives_the_program_its_rules_back() {
-    let mut ctl = Control::new(all_models());
-    ctl.set_cumulative(true);
+fn the_live_program_has_the_rules_the_control_the_rest() {
+    let mut ctl = Cumulative::new(all_models());
     ctl.add_text("t.lp", "{ a }. b :- a. #show a/0. #show b/0.");
     ctl.ground().expect("grounds");
-    // In cumulative mode the live program has the rules, the program none.
-    assert_eq!(ctl.program().rules.len(), 0);
+    assert_eq!(ctl.control().program().rules.len(), 0);
+    assert_eq!(ctl.control().program().outputs.len(), 2);
     assert_eq!(ctl.live_rules(), 2);
-    let on = answers(&mut ctl);
-    assert_eq!(on, ["", "a b"]);
-    ctl.set_cumulative(false);
-    assert_eq!(ctl.program().rules.len(), 2);
-    assert_eq!(answers(&mut ctl), on);
+    assert_eq!(cumulative_answers(&mut ctl), ["", "a b"]);
+    // The same program in a plain control.
+    let mut plain = Control::new(all_models());
+    plain.add_text("t.lp", "{ a }. b :- a. #show a/0. #show b/0.");
+    plain.ground().expect("grounds");
+    assert_eq!(answers(&mut plain), ["", "a b"]);
 }

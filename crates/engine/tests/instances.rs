@@ -60,9 +60,9 @@ fn in_one_call(statements: &[&str], n: i32) -> Vec<String> {
     }
     let mut ctl = Control::new(all_models());
     ctl.add_text("parts.lp", &text);
-    let mut parts = vec![part(&mut ctl, "base", Vec::new())];
+    let mut parts = vec![part(ctl.symbols_mut(), "base", Vec::new())];
     for v in 1..=n {
-        parts.push(part(&mut ctl, "step", vec![Symbol::int(v)]));
+        parts.push(part(ctl.symbols_mut(), "step", vec![Symbol::int(v)]));
     }
     ctl.ground_parts(&parts).expect("the parts ground");
     answers(&mut ctl)
@@ -109,7 +109,7 @@ fn the_part_predicate_is_not_in_the_output() {
         "#program step(tt). p(tt). q(tt) :- p(tt), not r(tt). { r(tt) }.",
     );
     let parts: Vec<Part> = (1..=3)
-        .map(|v| part(&mut ctl, "step", vec![Symbol::int(v)]))
+        .map(|v| part(ctl.symbols_mut(), "step", vec![Symbol::int(v)]))
         .collect();
     ctl.ground_parts(&parts).expect("the parts ground");
     let names: Vec<String> = ctl

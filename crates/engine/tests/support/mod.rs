@@ -1,9 +1,9 @@
 //! What the engine's differential tests share: a deterministic generator, the
-//! options that enumerate every optimal model, and the answer sets of a session in a
+//! options that enumerate every optimal model, and the answer sets of a control in a
 //! comparable form.
 #![allow(dead_code)]
 
-use aspire_engine::{Control, Model, Options, Part, Symbol};
+use aspire_engine::{Control, Cumulative, Model, Options, Part, Symbol};
 
 /// A small deterministic generator (xorshift64*).
 pub struct Rng(pub u64);
@@ -35,8 +35,19 @@ pub fn answers(ctl: &mut Control) -> Vec<String> {
     answers_of(ctl, &models)
 }
 
-/// [`answers`] of the models a solve call of `ctl` (or of its lent solving half)
-/// reported.
+/// [`answers`] of a cumulative control.
+pub fn cumulative_answers(c: &mut Cumulative) -> Vec<String> {
+    let mut models = Vec::new();
+    c.solve(&[], &mut |_, m| {
+        models.push(m.clone());
+        true
+    })
+    .expect("solves");
+    answers_of(c.control(), &models)
+}
+
+/// [`answers`] of the models a solve call of `ctl` (or of a cumulative control, or its
+/// lent solving half) reported.
 pub fn answers_of(ctl: &Control, models: &[Model]) -> Vec<String> {
     let mut out: Vec<(Vec<i64>, String)> = Vec::new();
     for m in models {
@@ -82,10 +93,10 @@ pub fn all_models() -> Options {
     o
 }
 
-/// The part `name(args)` of `ctl`'s programs.
-pub fn part(ctl: &mut Control, name: &str, args: Vec<Symbol>) -> Part {
+/// The part `name(args)` of the programs whose names are interned in `symbols`.
+pub fn part(symbols: &mut aspire_engine::SymbolTable, name: &str, args: Vec<Symbol>) -> Part {
     Part {
-        name: ctl.symbols_mut().strings_mut().intern(name),
+        name: symbols.strings_mut().intern(name),
         args,
     }
 }
