@@ -9,7 +9,8 @@
 //! - [`parser`]: the recursive-descent [`Parser`], whose term/literal/body functions are
 //!   public so that the AL front end can reuse them;
 //! - [`ast`]: the tree, with a span on every node;
-//! - [`print`](mod@print): the canonical printer; [`spans`]: equality modulo spans.
+//! - [`print`](mod@print): the canonical printer; [`spans`]: equality modulo spans;
+//! - [`visit`]: walks over the atoms and variables of a statement.
 //!
 //! ```
 //! let mut strings = aspire_base::Strings::new();
@@ -29,6 +30,7 @@ pub mod parser;
 pub mod print;
 pub mod spans;
 pub mod token;
+pub mod visit;
 
 pub use lexer::{Lexer, LexerConfig};
 pub use parser::{PResult, Parser, Reported};
