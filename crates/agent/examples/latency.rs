@@ -5,12 +5,12 @@
 //! steps and the median / slowest step (the step's reasoning call: waiting for work
 //! begun in the background, grounding, solving; `StepStats::latency`), and whether the
 //! goal was reached. The reasoner is the default one
-//! (`session::Config::default()`: incremental, two spare activity names);
+//! (`Config::default()`: incremental, two spare activity names);
 //! `--one-shot` grounds the whole program at every step instead (`--incremental`
 //! overrides it); `--spare=N` gives an incremental
-//! session N activity names beyond those it needs (`session::Config::spare_names`);
+//! session N activity names beyond those it needs (`Config::spare_names`);
 //! `--no-ahead` grounds each step's new time step in its own call
-//! (`session::Config::ground_ahead` off); `--steps` prints every step's times and
+//! (`Config::ground_ahead` off); `--steps` prints every step's times and
 //! program size.
 use aspire_agent::corridor::Corridor;
 
@@ -74,7 +74,7 @@ fn report(name: &str, t: &aspire_agent::Trace) {
 }
 
 fn main() {
-    let mut config = aspire_agent::session::Config::default();
+    let mut config = aspire_agent::Config::default();
     let flag = |f: &str| std::env::args().any(|a| a == f);
     if flag("--one-shot") {
         config.incremental = false;
@@ -96,7 +96,7 @@ fn main() {
         .collect();
     if args.is_empty() {
         for i in 0..aspire_agent::BUILTIN_SCENARIOS.len() {
-            match aspire_agent::run_builtin_with(i, &config) {
+            match aspire_agent::run_builtin(i, &config) {
                 Ok(t) => report(&format!("scenario {}", i + 1), &t),
                 Err(e) => eprintln!("scenario {}: {e}", i + 1),
             }
@@ -114,7 +114,7 @@ fn main() {
             books,
             max_len,
         };
-        match aspire_agent::run_text_with_domain_and(
+        match aspire_agent::run_text_with_domain(
             "corridor.toml",
             &cor.scenario(),
             cor.domain(),

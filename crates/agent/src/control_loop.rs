@@ -17,12 +17,14 @@
 //! why.
 
 use crate::domain::{self, Knowledge};
+use crate::error::Error;
 use crate::history::{Activity, History};
-use crate::reason::StepStats;
+use crate::incremental::Incremental;
+use crate::one_shot::OneShot;
+use crate::reasoner::{Config, Reasoner, StepStats};
 use crate::scenario::Scenario;
-use crate::session::{Config, Reasoner};
 use crate::world::World;
-use aspire_program::SymbolTable;
+use aspire_program::{Symbol, SymbolRef};
 
 /// Who acted at a step.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
@@ -85,7 +87,7 @@ pub struct Trace {
 }
 
 impl Trace {
-    /// The agent's actions in order (the sequences issue 8 asserts).
+    /// The agent's actions in order.
     pub fn agent_actions(&self) -> Vec<String> {
         self.steps
             .iter()
@@ -95,64 +97,72 @@ impl Trace {
     }
 }
 
-/// Runs a scenario whose knowledge is compiled (incremental reasoning).
-pub fn run(scenario: &Scenario, knowledge: &Knowledge) -> Result<Trace, String> {
+/// Runs a scenario whose knowledge is compiled, with the default reasoner.
+pub fn run(scenario: &Scenario, knowledge: &Knowledge) -> Result<Trace, Error> {
     run_with(scenario, knowledge, &Config::default())
 }
 
-/// Runs a scenario whose knowledge is compiled, with the reasoner's options.
+/// Runs a scenario whose knowledge is compiled, with the reasoner `config` asks for.
 pub fn run_with(
     scenario: &Scenario,
     knowledge: &Knowledge,
     config: &Config,
-) -> Result<Trace, String> {
-    let mut reasoner = Reasoner::new(knowledge, config.clone());
-    let mut symbols = SymbolTable::new();
-    let canon =
-        |t: &crate::scenario::Item, symbols: &mut SymbolTable| domain::action_text(t, symbols);
+) -> Result<Trace, Error> {
+    let mut reasoner = reasoner(knowledge, config);
+    let mut history = History::default();
     let holds: Vec<String> = scenario
         .holds
         .iter()
-        .map(|i| domain::fluent_literal(i, &mut symbols).map(|(f, _)| f))
-        .collect::<Result<_, _>>()?;
+        .map(|i| {
+            let (f, _) = domain::fluent_literal(i, history.symbols_mut())?;
+            Ok(history.text(f))
+        })
+        .collect::<Result<_, Error>>()?;
     let goal: Vec<(String, bool)> = scenario
         .goal
         .iter()
-        .map(|i| domain::fluent_literal(i, &mut symbols))
-        .collect::<Result<_, _>>()?;
+        .map(|i| {
+            let (f, v) = domain::fluent_literal(i, history.symbols_mut())?;
+            Ok((history.text(f), v))
+        })
+        .collect::<Result<_, Error>>()?;
     let mut world = World::new(knowledge, holds)?;
-    let mut history = History::default();
     let mut steps = Vec::new();
-    let events_at = |k: u32, symbols: &mut SymbolTable| -> Result<Vec<String>, String> {
+    // The scenario's exogenous events of step `k`, printed for the world.
+    let events_at = |k: u32, history: &mut History| -> Result<Vec<String>, Error> {
         scenario
             .events
             .iter()
             .filter(|e| e.step == k)
-            .map(|e| canon(&e.action, symbols))
+            .map(|e| {
+                let a = domain::action(&e.action, history.symbols_mut())?;
+                Ok(history.text(a))
+            })
             .collect()
     };
 
     // Step 0: the robot senses, is told, and the controller selects the goal.
-    for (f, v) in world.sense()? {
-        history.observe(f, v, 0);
-    }
+    sense(&world, &mut history, 0)?;
     for t in &scenario.told {
-        let (f, v) = domain::fluent_literal(t, &mut symbols)?;
+        let (f, v) = domain::fluent_literal(t, history.symbols_mut())?;
         history.observe(f, v, 0);
     }
-    record_reports(scenario, 0, &mut history, &mut symbols)?;
-    let select = "select(my_goal)".to_string();
-    history.happened(select.clone(), true, 0);
-    let events = events_at(0, &mut symbols)?;
-    let mut actions = vec![select.clone()];
+    record_reports(scenario, 0, &mut history)?;
+    let select = history
+        .symbols_mut()
+        .parse("select(my_goal)")
+        .expect("a term");
+    history.happened(select, true, 0);
+    let events = events_at(0, &mut history)?;
+    let mut actions = vec![history.text(select)];
     actions.extend(events.iter().cloned());
     world.step(&actions)?;
     steps.push(TraceStep {
         step: 0,
         actor: Actor::Controller,
-        action: select,
+        action: history.text(select),
         happened: true,
-        observed: history.observed_at(0),
+        observed: observed_at(&history, 0),
         diagnosis: Vec::new(),
         beliefs: Vec::new(),
         plan: Vec::new(),
@@ -162,23 +172,23 @@ pub fn run_with(
     });
 
     let mut outcome = Outcome::OutOfSteps;
+    let finish = history.symbols_mut().parse("finish").expect("a term");
+    let my_goal = history.symbols_mut().parse("my_goal").expect("a term");
     for k in 1..=scenario.max_steps {
-        for (f, v) in world.sense()? {
-            history.observe(f, v, k);
-        }
-        record_reports(scenario, k, &mut history, &mut symbols)?;
-        let events = events_at(k, &mut symbols)?;
-        let observed = history.observed_at(k);
+        sense(&world, &mut history, k)?;
+        record_reports(scenario, k, &mut history)?;
+        let events = events_at(k, &mut history)?;
+        let observed = observed_at(&history, k);
         if let Some(r) = scenario.requests.iter().find(|r| r.step == k) {
-            let a = canon(&r.action, &mut symbols)?;
-            history.happened(a.clone(), true, k);
-            let mut actions = vec![a.clone()];
+            let a = domain::action(&r.action, history.symbols_mut())?;
+            history.happened(a, true, k);
+            let mut actions = vec![history.text(a)];
             actions.extend(events.iter().cloned());
             world.step(&actions)?;
             steps.push(TraceStep {
                 step: k,
                 actor: Actor::Controller,
-                action: a,
+                action: history.text(a),
                 happened: true,
                 observed,
                 diagnosis: Vec::new(),
@@ -190,51 +200,50 @@ pub fn run_with(
             });
             continue;
         }
-        let d = reasoner.decide(knowledge, &history, k, scenario.max_len)?;
-        let (action, note) = match &d.intended {
-            Some(a) => (a.clone(), None),
+        let d = reasoner.decide(knowledge, &mut history, k, scenario.max_len)?;
+        let (action, note) = match d.intended {
+            Some(a) => (a, None),
             None => (
-                "finish".to_string(),
+                finish,
                 Some("no consistent intention (no answer set): the agent stops".to_string()),
             ),
         };
+        let texts = |v: &[Symbol]| v.iter().map(|&s| history.text(s)).collect::<Vec<_>>();
         let mut step = TraceStep {
             step: k,
             actor: Actor::Agent,
-            action: action.clone(),
+            action: history.text(action),
             happened: true,
             observed,
-            diagnosis: d.diagnosis.clone(),
-            beliefs: d.beliefs.clone(),
-            plan: d.plan.clone(),
+            diagnosis: d
+                .diagnosis
+                .iter()
+                .map(|&(a, i)| (history.text(a), i))
+                .collect(),
+            beliefs: texts(&d.beliefs),
+            plan: texts(&d.plan),
             events: Vec::new(),
             note,
             stats: Some(d.stats.clone()),
         };
-        history.attempt(action.clone(), k);
-        if action == "finish" {
+        history.attempt(action, k);
+        if action == finish {
             history.happened(action, true, k);
             steps.push(step);
             outcome = Outcome::Finished;
             break;
         }
-        let mut actions = vec![action.clone()];
+        let mut actions = vec![step.action.clone()];
         actions.extend(events.iter().cloned());
         let t = world.step(&actions)?;
         step.happened = t.happened[0];
         step.events = events;
-        history.happened(action.clone(), step.happened, k);
-        if let Some(name) = action
-            .strip_prefix("start(")
-            .and_then(|r| r.strip_suffix(')'))
-        {
-            let name: u32 = name
-                .parse()
-                .map_err(|_| format!("activity name {name} is not a number"))?;
+        history.happened(action, step.happened, k);
+        if let Some(name) = started_activity(&history, action) {
             history.activities.push(Activity {
                 name,
                 plan: d.plan.clone(),
-                goal: "my_goal".into(),
+                goal: my_goal,
             });
         }
         steps.push(step);
@@ -250,14 +259,50 @@ pub fn run_with(
     })
 }
 
-fn record_reports(
-    scenario: &Scenario,
-    k: u32,
-    history: &mut History,
-    symbols: &mut SymbolTable,
-) -> Result<(), String> {
+/// The reasoner `config` asks for: incremental when it says so and the mind splits into
+/// parts, one-shot otherwise.
+fn reasoner(knowledge: &Knowledge, config: &Config) -> Box<dyn Reasoner> {
+    if config.incremental
+        && let Ok(r) = Incremental::new(knowledge, config.clone())
+    {
+        return Box::new(r);
+    }
+    Box::new(OneShot)
+}
+
+/// Records what the robot senses at step `k`.
+fn sense(world: &World<'_>, history: &mut History, k: u32) -> Result<(), Error> {
+    for (f, v) in world.sense(history.symbols_mut())? {
+        history.observe(f, v, k);
+    }
+    Ok(())
+}
+
+/// The observations of step `k`, printed.
+fn observed_at(history: &History, k: u32) -> Vec<(String, bool)> {
+    history
+        .observed_at(k)
+        .into_iter()
+        .map(|(f, v)| (history.text(f), v))
+        .collect()
+}
+
+/// The name `N` of `start(N)`.
+fn started_activity(history: &History, action: Symbol) -> Option<u32> {
+    let t = history.symbols();
+    match t.get(action) {
+        SymbolRef::Fun {
+            name,
+            args: &[n],
+            negative: false,
+        } if t.str(name) == "start" => n.as_int().and_then(|n| u32::try_from(n).ok()),
+        _ => None,
+    }
+}
+
+fn record_reports(scenario: &Scenario, k: u32, history: &mut History) -> Result<(), Error> {
     for r in scenario.reports.iter().filter(|r| r.step == k) {
-        let (f, _) = domain::fluent_literal(&r.fluent, symbols)?;
+        let (f, _) = domain::fluent_literal(&r.fluent, history.symbols_mut())?;
         history.observe(f, r.value, k);
     }
     Ok(())

@@ -148,8 +148,13 @@ mod tests {
             books: 2,
             max_len: 10,
         };
-        let t = crate::run_text_with_domain("corridor.toml", &c.scenario(), c.domain())
-            .unwrap_or_else(|e| panic!("{e}"));
+        let t = crate::run_text_with_domain(
+            "corridor.toml",
+            &c.scenario(),
+            c.domain(),
+            &crate::Config::default(),
+        )
+        .unwrap_or_else(|e| panic!("{e}"));
         assert!(t.goal_reached, "{}", crate::trace::text(&t, false));
         assert_eq!(t.outcome, crate::Outcome::Finished);
     }

@@ -14,13 +14,29 @@
 //! The sensor model is a small ASP program defining `senses(F,I)` over the true state
 //! (see `domain/robot.sensors.lp`). A domain given as a file `rooms.al` uses
 //! `rooms.sensors.lp` beside it when that exists; otherwise the robot senses every
-//! physical inertial fluent (a fully observable world).
+//! physical inertial fluent (a fully observable world). The files are read by the
+//! caller's [`ReadFile`]: the agent does no IO of its own.
 
+use crate::error::Error;
 use crate::scenario::{DomainRef, Item, Scenario};
 use aspire_base::{Diagnostic, Diagnostics, SourceMap};
-use aspire_program::SymbolTable;
+use aspire_program::{Symbol, SymbolTable};
 use aspire_syntax::ast::Program;
 use std::collections::BTreeSet;
+use std::path::Path;
+
+/// How the agent reads a file a scenario names (a domain `.al` file, the sensor model
+/// beside it): the caller's file system (the CLI passes `std::fs::read_to_string`), or
+/// [`no_files`].
+pub type ReadFile<'a> = &'a dyn Fn(&Path) -> std::io::Result<String>;
+
+/// A [`ReadFile`] for runs without a file system: every read fails.
+pub fn no_files(path: &Path) -> std::io::Result<String> {
+    Err(std::io::Error::new(
+        std::io::ErrorKind::NotFound,
+        format!("{}: no files to read from", path.display()),
+    ))
+}
 
 /// The built-in sensor model of the robot domain.
 pub const ROBOT_SENSORS_LP: &str = include_str!("../../../domain/robot.sensors.lp");
@@ -52,8 +68,13 @@ pub struct Knowledge {
 }
 
 /// Loads and compiles the knowledge of `scenario`; `sources` holds the scenario file and
-/// receives the domain files. Errors point at the scenario or the domain files.
-pub fn compile(scenario: &Scenario, sources: &mut SourceMap) -> Result<Knowledge, Diagnostics> {
+/// receives the domain files, which `read` reads. Errors point at the scenario or the
+/// domain files.
+pub fn compile(
+    scenario: &Scenario,
+    sources: &mut SourceMap,
+    read: ReadFile<'_>,
+) -> Result<Knowledge, Diagnostics> {
     let mut diags = Diagnostics::new();
     let (domain_file, sensors) = match &scenario.domain {
         DomainRef::Robot => (
@@ -63,12 +84,11 @@ pub fn compile(scenario: &Scenario, sources: &mut SourceMap) -> Result<Knowledge
         DomainRef::Inline { name, al, sensors } => {
             (sources.add(name.clone(), al.clone()), sensors.clone())
         }
-        DomainRef::File(path) => match std::fs::read_to_string(path) {
+        DomainRef::File(path) => match read(path) {
             Ok(text) => {
                 let f = sources.add(path.display().to_string(), text);
                 let sensors_path = path.with_extension("sensors.lp");
-                let sensors = std::fs::read_to_string(&sensors_path)
-                    .unwrap_or_else(|_| FULL_SENSORS_LP.to_string());
+                let sensors = read(&sensors_path).unwrap_or_else(|_| FULL_SENSORS_LP.to_string());
                 (f, sensors)
             }
             Err(e) => {
@@ -183,24 +203,25 @@ fn goal_al(goal: &[Item]) -> String {
     format!("my_goal if {}.\n", body.join(", "))
 }
 
-/// A fluent literal of a scenario: the fluent (printed canonically) and its sign.
-pub fn fluent_literal(item: &Item, symbols: &mut SymbolTable) -> Result<(String, bool), String> {
+/// A fluent literal of a scenario: the fluent (a symbol of `symbols`) and its sign.
+pub fn fluent_literal(item: &Item, symbols: &mut SymbolTable) -> Result<(Symbol, bool), Error> {
     let (text, positive) = match item.text.strip_prefix('-') {
         Some(rest) => (rest.trim(), false),
         None => (item.text.as_str(), true),
     };
-    let sym = symbols
-        .parse(text)
-        .map_err(|e| format!("'{}' is not a ground term: {e}", item.text))?;
-    Ok((symbols.to_string(sym), positive))
+    let sym = symbols.parse(text).map_err(|e| Error::NotGround {
+        text: item.text.clone(),
+        message: e.to_string(),
+    })?;
+    Ok((sym, positive))
 }
 
-/// An action of a scenario, printed canonically.
-pub fn action_text(item: &Item, symbols: &mut SymbolTable) -> Result<String, String> {
-    let sym = symbols
-        .parse(&item.text)
-        .map_err(|e| format!("'{}' is not a ground term: {e}", item.text))?;
-    Ok(symbols.to_string(sym))
+/// An action of a scenario, a symbol of `symbols`.
+pub fn action(item: &Item, symbols: &mut SymbolTable) -> Result<Symbol, Error> {
+    symbols.parse(&item.text).map_err(|e| Error::NotGround {
+        text: item.text.clone(),
+        message: e.to_string(),
+    })
 }
 
 /// Checks the world facts, observations, reports and events of a scenario against the
@@ -215,6 +236,7 @@ fn check_physical(
     let mut fluent = |item: &Item, allow_negation: bool, what: &str, diags: &mut Diagnostics| {
         match fluent_literal(item, &mut symbols) {
             Ok((f, positive)) => {
+                let f = symbols.to_string(f);
                 if !positive && !allow_negation {
                     diags.push(Diagnostic::error(
                         item.span,
@@ -229,7 +251,7 @@ fn check_physical(
                     ));
                 }
             }
-            Err(e) => diags.push(Diagnostic::error(item.span, e)),
+            Err(e) => diags.push(Diagnostic::error(item.span, e.to_string())),
         }
     };
     for i in &s.holds {
@@ -263,12 +285,12 @@ fn check_action(
     symbols: &mut SymbolTable,
     diags: &mut Diagnostics,
 ) {
-    match action_text(item, symbols) {
+    match action(item, symbols).map(|a| symbols.to_string(a)) {
         Ok(a) if set.contains(&a) => {}
         Ok(a) => diags.push(Diagnostic::error(
             item.span,
             format!("unknown {what} '{a}'"),
         )),
-        Err(e) => diags.push(Diagnostic::error(item.span, e)),
+        Err(e) => diags.push(Diagnostic::error(item.span, e.to_string())),
     }
 }

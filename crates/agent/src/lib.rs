@@ -1,18 +1,32 @@
 //! The intentional agent: the AIA control loop of the Theory of Intentions, run step by
 //! step, in-process, on the aspire engine.
 //!
-//! - [`scenario`]: scenario files (world, goal, scripted events, reports, requests);
+//! A run, in the order its values pass through the modules:
+//!
+//! - [`scenario`]: the scenario file (world, goal, scripted events, reports, requests);
 //! - [`domain`]: the compiled knowledge — the mind (AL domain + TI + goal + AIA rules)
 //!   and the world (the physical domain + the sensor model);
-//! - [`world`]: the world simulator, its transitions computed by the engine;
-//! - [`history`]: `obs`, `hpd`, `attempt` and the recorded activities;
-//! - [`reason`]: one reasoning step (diagnosis and intended action in one optimal call);
-//! - [`control_loop`]: observe, interpret, intend, attempt, record, until `finish`;
-//! - [`trace`]: readable and JSON traces.
+//! - [`control_loop`]: observe, interpret, intend, attempt, record, until `finish`,
+//!   with
+//!   - [`world`]: the world simulator, its transitions computed by the engine;
+//!   - [`history`]: `obs`, `hpd`, `attempt` and the recorded activities, as symbols,
+//!     handed to the reasoner as ground facts;
+//!   - [`reasoner`]: one reasoning step (diagnosis and intended action in one optimal
+//!     call), by [`one_shot`] (the whole program grounded at every step) or
+//!     [`incremental`] (one engine session per run, each step grounding what is new;
+//!     the default);
+//! - [`trace`]: the trace, readable and as JSON lines;
+//! - [`terms`]: ground terms across the symbol tables of the run, the world and the
+//!   reasoner.
+//!
+//! The agent does no IO: a scenario comes as text, and the files it names (a domain
+//! file and its sensor model, relative to the scenario's directory) are read by the
+//! caller's [`ReadFile`]. Errors are [`Error`]s.
 //!
 //! # Example
 //! ```
-//! let trace = aspire_agent::run_builtin(0).expect("scenario 1 runs");
+//! use aspire_agent::{Config, run_builtin};
+//! let trace = run_builtin(0, &Config::default()).expect("scenario 1 runs");
 //! assert_eq!(trace.agent_actions(), [
 //!     "start(1)", "move(rob1,kitchen)", "move(rob1,library)",
 //!     "pickup(rob1,book1)", "move(rob1,kitchen)", "finish",
@@ -22,16 +36,20 @@
 pub mod control_loop;
 pub mod corridor;
 pub mod domain;
+mod error;
 pub mod history;
-pub mod parts;
-pub mod reason;
+pub mod incremental;
+pub mod one_shot;
+pub mod reasoner;
 pub mod scenario;
-pub mod session;
+pub mod terms;
 pub mod trace;
-pub mod unread;
 pub mod world;
 
 pub use control_loop::{Actor, Outcome, Trace, TraceStep};
+pub use domain::{ReadFile, no_files};
+pub use error::{Error, WorldFailure};
+pub use reasoner::Config;
 
 use aspire_base::{Diagnostics, SourceMap};
 use std::path::Path;
@@ -64,53 +82,16 @@ pub const BUILTIN_SCENARIOS: [(&str, &str); 6] = [
     ),
 ];
 
-/// Why a run could not start or went wrong.
-#[derive(Debug)]
-pub enum Error {
-    /// Problems in the scenario or domain files, with their sources for rendering.
-    Input(Box<(SourceMap, Diagnostics)>),
-    /// The scenario file could not be read.
-    Io(String),
-    /// A failure while running (a program the engine rejected, an inconsistent world).
-    Run(String),
-}
-
-impl std::fmt::Display for Error {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Error::Input(b) => f.write_str(&b.1.render(&b.0)),
-            Error::Io(m) | Error::Run(m) => f.write_str(m),
-        }
-    }
-}
-
-impl std::error::Error for Error {}
-
-/// Runs the scenario in `text` (named `name`; a domain path is relative to `dir`).
-pub fn run_text(name: &str, text: &str, dir: &Path) -> Result<Trace, Error> {
-    run_text_with(name, text, dir, &session::Config::default())
-}
-
-/// [`run_text`] with the reasoner's options (for instance one-shot reasoning).
-pub fn run_text_with(
+/// Runs the scenario in `text` (named `name`, for messages); a domain path in it is
+/// relative to `dir`, and `read` reads the domain's files.
+pub fn run_text(
     name: &str,
     text: &str,
     dir: &Path,
-    config: &session::Config,
+    read: ReadFile<'_>,
+    config: &Config,
 ) -> Result<Trace, Error> {
-    let mut sources = SourceMap::new();
-    let file = sources.add(name, text);
-    let mut diags = Diagnostics::new();
-    let scenario = scenario::parse_scenario(&sources, file, dir, &mut diags);
-    let scenario = match scenario {
-        Some(s) if !diags.has_errors() => s,
-        _ => return Err(Error::Input(Box::new((sources, diags)))),
-    };
-    let knowledge = match domain::compile(&scenario, &mut sources) {
-        Ok(k) => k,
-        Err(d) => return Err(Error::Input(Box::new((sources, d)))),
-    };
-    control_loop::run_with(&scenario, &knowledge, config).map_err(Error::Run)
+    run(name, text, dir, None, read, config)
 }
 
 /// Runs the scenario in `text` against a domain given in memory (it replaces the
@@ -119,52 +100,41 @@ pub fn run_text_with_domain(
     name: &str,
     text: &str,
     domain: scenario::DomainRef,
+    config: &Config,
 ) -> Result<Trace, Error> {
-    run_text_with_domain_and(name, text, domain, &session::Config::default())
+    run(name, text, Path::new("."), Some(domain), &no_files, config)
 }
 
-/// [`run_text_with_domain`] with the reasoner's options.
-pub fn run_text_with_domain_and(
+/// Runs built-in scenario `i` (0-based) of [`BUILTIN_SCENARIOS`].
+pub fn run_builtin(i: usize, config: &Config) -> Result<Trace, Error> {
+    let (name, text) = BUILTIN_SCENARIOS[i];
+    run_text(name, text, Path::new("domain/scenarios"), &no_files, config)
+}
+
+/// Reads the scenario, compiles its knowledge (with `domain` in place of the
+/// scenario's, if given), and runs it.
+fn run(
     name: &str,
     text: &str,
-    domain: scenario::DomainRef,
-    config: &session::Config,
+    dir: &Path,
+    domain: Option<scenario::DomainRef>,
+    read: ReadFile<'_>,
+    config: &Config,
 ) -> Result<Trace, Error> {
     let mut sources = SourceMap::new();
     let file = sources.add(name, text);
     let mut diags = Diagnostics::new();
-    let scenario = scenario::parse_scenario(&sources, file, Path::new("."), &mut diags);
+    let scenario = scenario::parse_scenario(&sources, file, dir, &mut diags);
     let mut scenario = match scenario {
         Some(s) if !diags.has_errors() => s,
         _ => return Err(Error::Input(Box::new((sources, diags)))),
     };
-    scenario.domain = domain;
-    let knowledge = match domain::compile(&scenario, &mut sources) {
+    if let Some(d) = domain {
+        scenario.domain = d;
+    }
+    let knowledge = match domain::compile(&scenario, &mut sources, read) {
         Ok(k) => k,
         Err(d) => return Err(Error::Input(Box::new((sources, d)))),
     };
-    control_loop::run_with(&scenario, &knowledge, config).map_err(Error::Run)
-}
-
-/// Runs a scenario file.
-pub fn run_file(path: &Path) -> Result<Trace, Error> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
-        Error::Io(format!(
-            "{}: the scenario could not be read: {e}",
-            path.display()
-        ))
-    })?;
-    let dir = path.parent().unwrap_or(Path::new("."));
-    run_text(&path.display().to_string(), &text, dir)
-}
-
-/// Runs built-in scenario `i` (0-based) of [`BUILTIN_SCENARIOS`].
-pub fn run_builtin(i: usize) -> Result<Trace, Error> {
-    run_builtin_with(i, &session::Config::default())
-}
-
-/// [`run_builtin`] with the reasoner's options.
-pub fn run_builtin_with(i: usize, config: &session::Config) -> Result<Trace, Error> {
-    let (name, text) = BUILTIN_SCENARIOS[i];
-    run_text_with(name, text, Path::new("domain/scenarios"), config)
+    control_loop::run_with(&scenario, &knowledge, config)
 }

@@ -1,6 +1,6 @@
 //! Scenario files: the world, the agent's goal, and the script of a run.
 //!
-//! A scenario is a TOML file in exactly this shape (issue 8):
+//! A scenario is a TOML file in exactly this shape:
 //!
 //! ```toml
 //! name = "Not expected to achieve goal and re-planning"

@@ -13,7 +13,9 @@
 //! state: what the robot observes at each step.
 
 use crate::domain::Knowledge;
-use aspire_engine::{Control, Options, Symbol, SymbolRef};
+use crate::error::{Error, WorldFailure};
+use crate::terms::{binary_at, import};
+use aspire_engine::{Control, Options, Symbol, SymbolTable};
 use std::collections::BTreeSet;
 use std::fmt::Write as _;
 
@@ -37,7 +39,7 @@ impl<'k> World<'k> {
     pub fn new(
         knowledge: &'k Knowledge,
         holds: impl IntoIterator<Item = String>,
-    ) -> Result<World<'k>, String> {
+    ) -> Result<World<'k>, Error> {
         let w = World {
             knowledge,
             state: holds.into_iter().collect(),
@@ -46,7 +48,7 @@ impl<'k> World<'k> {
         let facts = w.state_facts() + "step(0).\n";
         let (ctl, model) = w.solve(&facts)?;
         let Some(model) = model else {
-            return Err("the world's initial state violates the domain's state constraints".into());
+            return Err(Error::World(WorldFailure::InitialState));
         };
         let mut state = BTreeSet::new();
         for s in &model {
@@ -74,46 +76,55 @@ impl<'k> World<'k> {
     }
 
     /// Grounds and solves the world program with `facts`; returns the true atoms' symbols.
-    fn solve(&self, facts: &str) -> Result<(Control, Option<Vec<Symbol>>), String> {
+    fn solve(&self, facts: &str) -> Result<(Control, Option<Vec<Symbol>>), Error> {
         let mut ctl =
             Control::with_symbols(Options::default(), self.knowledge.world_symbols.clone());
         ctl.add_ast(&self.knowledge.world);
         ctl.add_text("<world>", facts);
-        if let Err(e) = ctl.ground() {
-            return Err(format!(
-                "the world program failed: {e}: {}",
-                ctl.diagnostics().render(ctl.sources())
-            ));
+        if let Err(error) = ctl.ground() {
+            return Err(Error::WorldProgram {
+                error,
+                diagnostics: Some(ctl.diagnostics().render(ctl.sources())),
+            });
         }
         let mut found = None;
         ctl.solve(&[], &mut |c, m| {
             found = Some(c.shown(m));
             false
         })
-        .map_err(|e| format!("the world program failed: {e}"))?;
+        .map_err(|error| Error::WorldProgram {
+            error,
+            diagnostics: None,
+        })?;
         Ok((ctl, found))
     }
 
-    /// What the robot senses in the current state: `(fluent, value)` pairs, in order.
-    pub fn sense(&self) -> Result<Vec<(String, bool)>, String> {
+    /// What the robot senses in the current state: `(fluent, value)` pairs, in the
+    /// order of the printed fluents, the fluents symbols of `into`.
+    pub fn sense(&self, into: &mut SymbolTable) -> Result<Vec<(Symbol, bool)>, Error> {
         let facts = self.state_facts() + "step(0).\n";
         let (ctl, model) = self.solve(&facts)?;
-        let model = model.ok_or("the world's state is inconsistent")?;
+        let model = model.ok_or(Error::World(WorldFailure::State))?;
+        let t = ctl.symbols();
         let mut out = Vec::new();
         for &s in &model {
-            if let Some((f, 0)) = unary_at(&ctl, s, "senses") {
-                let value = self.state.contains(&f);
-                out.push((f, value));
+            if let Some((f, 0)) = binary_at(t, s, "senses") {
+                let text = t.to_string(f);
+                let value = self.state.contains(&text);
+                out.push((text, value, f));
             }
         }
-        out.sort();
-        out.dedup();
-        Ok(out)
+        out.sort_by(|x, y| (&x.0, x.1).cmp(&(&y.0, y.1)));
+        out.dedup_by(|x, y| (&x.0, x.1) == (&y.0, y.1));
+        Ok(out
+            .into_iter()
+            .map(|(_, value, f)| (import(t, f, into), value))
+            .collect())
     }
 
     /// Performs one step with the given actions (physical and mental); returns which
     /// happened and moves the world to the next state.
-    pub fn step(&mut self, actions: &[String]) -> Result<Transition, String> {
+    pub fn step(&mut self, actions: &[String]) -> Result<Transition, Error> {
         let k = self.knowledge;
         let physical: Vec<&String> = actions
             .iter()
@@ -125,12 +136,13 @@ impl<'k> World<'k> {
             BTreeSet::new()
         } else {
             let (ctl, model) = self.solve(&base)?;
-            let model = model.ok_or("the world's state is inconsistent")?;
+            let model = model.ok_or(Error::World(WorldFailure::State))?;
+            let t = ctl.symbols();
             model
                 .iter()
-                .filter_map(|&s| unary_at(&ctl, s, "impossible"))
+                .filter_map(|&s| binary_at(t, s, "impossible"))
                 .filter(|(_, i)| *i == 0)
-                .map(|(a, _)| a)
+                .map(|(a, _)| t.to_string(a))
                 .collect()
         };
         let happened: Vec<bool> = actions
@@ -147,7 +159,7 @@ impl<'k> World<'k> {
             }
         }
         let (ctl, model) = self.solve(&facts)?;
-        let model = model.ok_or("the world has no next state for these actions")?;
+        let model = model.ok_or(Error::World(WorldFailure::NoNextState))?;
         let mut next = BTreeSet::new();
         for &s in &model {
             if let Some(f) = holds_at(&ctl, s, 1)
@@ -163,24 +175,9 @@ impl<'k> World<'k> {
 
 /// `holds(F, step)` → `F` printed.
 fn holds_at(ctl: &Control, s: Symbol, step: i32) -> Option<String> {
-    match unary_at(ctl, s, "holds") {
-        Some((f, i)) if i == step => Some(f),
-        _ => None,
-    }
-}
-
-/// `name(X, I)` with an integer `I` → `(X printed, I)`.
-pub(crate) fn unary_at(ctl: &Control, s: Symbol, name: &str) -> Option<(String, i32)> {
     let t = ctl.symbols();
-    match t.get(s) {
-        SymbolRef::Fun {
-            name: n,
-            args,
-            negative: false,
-        } if args.len() == 2 && t.str(n) == name => {
-            let i = args[1].as_int()?;
-            Some((t.to_string(args[0]), i))
-        }
+    match binary_at(t, s, "holds") {
+        Some((f, i)) if i == step => Some(t.to_string(f)),
         _ => None,
     }
 }

@@ -3,7 +3,14 @@
 use std::path::Path;
 
 fn error_of(text: &str) -> String {
-    match aspire_agent::run_text("bad.toml", text, Path::new(".")) {
+    let read = |p: &Path| std::fs::read_to_string(p);
+    match aspire_agent::run_text(
+        "bad.toml",
+        text,
+        Path::new("."),
+        &read,
+        &aspire_agent::Config::default(),
+    ) {
         Ok(_) => panic!("the scenario should be rejected"),
         Err(e) => e.to_string(),
     }

@@ -1,4 +1,4 @@
-//! Incremental reasoning (one cumulative engine session per run, `session.rs`) must
+//! Incremental reasoning (one cumulative engine session per run, `incremental/`) must
 //! behave like one-shot reasoning (the whole program grounded at every step): the same
 //! actions, results, plans, outcome and final state at every step of the six scenarios,
 //! and an equally good run in a small corridor world; with each step grounded in its
@@ -16,8 +16,7 @@
 //! the corridor run by its outcome, its length and the length of each plan.
 
 use aspire_agent::corridor::Corridor;
-use aspire_agent::session::Config;
-use aspire_agent::{Trace, run_builtin_with, run_text_with_domain_and};
+use aspire_agent::{Config, Trace, run_builtin, run_text_with_domain};
 
 /// Every step of a session reasoned by the session (no background start), each step
 /// grounding all it needs in its own call (no time step ahead).
@@ -60,10 +59,10 @@ fn same(a: &Trace, b: &Trace, what: &str) {
 #[test]
 fn the_six_scenarios_incrementally() {
     for i in 0..aspire_agent::BUILTIN_SCENARIOS.len() {
-        let one_shot = run_builtin_with(i, &config(false, 0)).expect("one-shot run");
+        let one_shot = run_builtin(i, &config(false, 0)).expect("one-shot run");
         // The default: the first step of each session is reasoned one-shot while the
         // session grounds it in the background.
-        let default = run_builtin_with(i, &Config::default()).expect("default run");
+        let default = run_builtin(i, &Config::default()).expect("default run");
         same(
             &one_shot,
             &default,
@@ -74,14 +73,14 @@ fn the_six_scenarios_incrementally() {
             ground_ahead: true,
             ..config(true, 2)
         };
-        let inc = run_builtin_with(i, &ahead).expect("incremental run grounding ahead");
+        let inc = run_builtin(i, &ahead).expect("incremental run grounding ahead");
         same(
             &one_shot,
             &inc,
             &format!("scenario {} (ground ahead)", i + 1),
         );
         for spare in [0, 2] {
-            let inc = run_builtin_with(i, &config(true, spare)).expect("incremental run");
+            let inc = run_builtin(i, &config(true, spare)).expect("incremental run");
             same(
                 &one_shot,
                 &inc,
@@ -99,13 +98,13 @@ fn a_corridor_incrementally() {
         max_len: 10,
     };
     let text = c.scenario();
-    let a = run_text_with_domain_and("c.toml", &text, c.domain(), &config(false, 0))
-        .expect("one-shot run");
-    let b = run_text_with_domain_and("c.toml", &text, c.domain(), &config(true, 0))
+    let a =
+        run_text_with_domain("c.toml", &text, c.domain(), &config(false, 0)).expect("one-shot run");
+    let b = run_text_with_domain("c.toml", &text, c.domain(), &config(true, 0))
         .expect("incremental run");
     equally_good(&a, &b, "corridor R=4 B=2 max_len=10");
-    let b = run_text_with_domain_and("c.toml", &text, c.domain(), &Config::default())
-        .expect("default run");
+    let b =
+        run_text_with_domain("c.toml", &text, c.domain(), &Config::default()).expect("default run");
     equally_good(&a, &b, "corridor R=4 B=2 max_len=10, default reasoner");
 }
 
@@ -141,9 +140,9 @@ fn the_robot_mind_splits_into_parts() {
         &mut diags,
     )
     .expect("the built-in scenario parses");
-    let knowledge =
-        aspire_agent::domain::compile(&scenario, &mut sources).expect("the robot compiles");
-    let split = aspire_agent::parts::split(
+    let knowledge = aspire_agent::domain::compile(&scenario, &mut sources, &aspire_agent::no_files)
+        .expect("the robot compiles");
+    let split = aspire_agent::incremental::split::split(
         &knowledge.mind,
         knowledge.aia_start,
         &knowledge.mind_symbols,

@@ -1,11 +1,11 @@
 //! The six scenarios of the seed, run by the agent on aspire's engine: the agent's
-//! actions must be exactly issue 8's sequences, the diagnoses those the seed narrates,
+//! actions must be exactly the seed's sequences, the diagnoses those the seed narrates,
 //! and the final world state the goal's.
 
-use aspire_agent::{Actor, Outcome, Trace, run_builtin};
+use aspire_agent::{Actor, Config, Outcome, Trace, run_builtin};
 
 fn run(i: usize) -> Trace {
-    run_builtin(i).unwrap_or_else(|e| panic!("scenario {} failed: {e}", i + 1))
+    run_builtin(i, &Config::default()).unwrap_or_else(|e| panic!("scenario {} failed: {e}", i + 1))
 }
 
 fn actions(t: &Trace) -> Vec<&str> {

@@ -121,15 +121,30 @@ fn run_al(args: &args::Args) -> ExitCode {
     }
 }
 
+/// Reads a scenario file and runs it; the files its domain names are read relative to
+/// the scenario's directory.
+fn run_scenario_file(
+    path: &std::path::Path,
+    config: &aspire_agent::Config,
+) -> Result<aspire_agent::Trace, String> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("{}: the scenario could not be read: {e}\n", path.display()))?;
+    let dir = path.parent().unwrap_or(std::path::Path::new("."));
+    let read = |p: &std::path::Path| std::fs::read_to_string(p);
+    aspire_agent::run_text(&path.display().to_string(), &text, dir, &read, config)
+        .map_err(|e| e.to_string())
+}
+
 /// `aspire agent run [--json] [--stats] [FILE|DIR]...`: run agent scenarios (the six
 /// built-in robot scenarios when no path is given; a directory means its `*.toml`
 /// files in name order).
 fn run_agent(args: &args::Args) -> ExitCode {
     let stats = args.stats > 0;
-    let mut runs: Vec<Result<aspire_agent::Trace, aspire_agent::Error>> = Vec::new();
+    let config = aspire_agent::Config::default();
+    let mut runs: Vec<Result<aspire_agent::Trace, String>> = Vec::new();
     if args.files.is_empty() {
         for i in 0..aspire_agent::BUILTIN_SCENARIOS.len() {
-            runs.push(aspire_agent::run_builtin(i));
+            runs.push(aspire_agent::run_builtin(i, &config).map_err(|e| e.to_string()));
         }
     } else {
         for f in &args.files {
@@ -147,10 +162,10 @@ fn run_agent(args: &args::Args) -> ExitCode {
                 };
                 entries.sort();
                 for p in entries {
-                    runs.push(aspire_agent::run_file(&p));
+                    runs.push(run_scenario_file(&p, &config));
                 }
             } else {
-                runs.push(aspire_agent::run_file(path));
+                runs.push(run_scenario_file(path, &config));
             }
         }
     }

@@ -8,7 +8,7 @@
 //! fixpoint. gringo does not do this; aspire's grounder does it for the rules of one
 //! ground call (`GroundConfig::drop_unused`, `aspire_ground::unused`). The incremental
 //! reasoner needs it for the whole mind before it is split into parts
-//! ([`crate::parts`]), since a part grounded in a later call may read what an earlier
+//! ([`super::split`]), since a part grounded in a later call may read what an earlier
 //! call defines and the grounder sees one call at a time. In the robot's mind this is
 //! rule 41's `number_unobserved/2`: a `#count` over every past step and exogenous
 //! action, which the now part would otherwise ground anew at every step (one weight rule
@@ -19,9 +19,9 @@
 //! change their costs); a predicate and its classical negation count as one (together
 //! they are a constraint).
 
-use crate::parts::{body_atoms, body_literal_atoms};
 use aspire_base::{HashSet, StrId};
 use aspire_syntax::ast::{Atom, Head, Literal, LiteralKind, Program, Show, Sign, StatementKind};
+use aspire_syntax::visit::{body_atoms, body_literal_atoms};
 
 /// Which statements of `mind` (by index) derive only atoms that no statement reads (in
 /// a body, a condition, an `#external`'s body) and `#show` does not show, to a

@@ -16,9 +16,9 @@
 //!   `V = aspire_k`; AIA statements that use a predicate defined there (`has_intention`)
 //!   follow them unchanged. `current_step(aspire_k)` is an *external* of the part, set
 //!   true for the step and released afterwards, so the rules of earlier steps drop out
-//!   (`aspire_engine::Cumulative`). The
-//!   names of CR-rules get the step as an extra argument, so that an application at
-//!   step k and one at step k+1 are different atoms with one cost each;
+//!   (`aspire_engine::Cumulative`). The names of CR-rules get the step as an extra
+//!   argument, so that an application at step k and one at step k+1 are different
+//!   atoms with one cost each;
 //! - `past(aspire_i)`: the AIA rules `h :- current_step(V), I < V, B.` in which `V`
 //!   occurs nowhere else, unguarded with `I = aspire_i` (their instances at step k are
 //!   those of step k-1 and the ones for `I = k-1`), grounded once for each past step.
@@ -33,8 +33,8 @@
 //! `#external` where their domain is first needed (`occurs` and `impossible` of every
 //! action in `step(t)`, the statics over their sorts in `base`, positions up to
 //! `max_len + 1` as rule 63 can derive), so the grounder instantiates every rule over
-//! them and keeps `not occurs(A, I)`; in cumulative mode an external with rules is
-//! defined by its rules, one without is false. A statement of a step part with a
+//! them and keeps `not occurs(A, I)`; in a cumulative control an external with rules
+//! is defined by its rules, one without is false. A statement of a step part with a
 //! static head (`immediate_child_activity`, derived from `current_action_index`) gets
 //! the same treatment: its head is declared external in `base` over the statement's
 //! body without time.
@@ -45,19 +45,21 @@
 //! the old ones drop out with their guard. The engine's kept fact propagation counts a
 //! non-external atom without live rules false, and must start over when such an atom
 //! gets a rule again; so `unobserved/2` (shown, read by the agent) is declared
-//! external in `step(t)`, and the
-//! *now-local* predicates, defined and read only by statements of the now part and not
-//! shown, get the step as a last argument there ([`rename_now_local`]), so that each
-//! step has atoms of its own. So do the statics of every activity name, not only of
+//! external in `step(t)`, and the *now-local* predicates, defined and read only by
+//! statements of the now part and not shown, get the step as a last argument there
+//! ([`rename_now_local`]), so that each step has atoms of its own. So do the statics of every activity name, not only of
 //! the names not yet recorded (rule 63 instantiates for any name the grounder cannot
 //! rule out).
 //!
 //! # Rules nothing observes
 //! Before the split, the rules whose atoms no statement reads and `#show` does not show
-//! are dropped ([`crate::unread`]; in the mind, rule 41's `#count`, which the now
+//! are dropped ([`super::unread`]; in the mind, rule 41's `#count`, which the now
 //! part would otherwise ground anew at every step over the whole history). One-shot
 //! grounding drops the same rules in the grounder (`GroundConfig::drop_unused`), which
 //! cannot do it across the parts of a session: a part grounded later may read them.
+//!
+//! Where a statement goes by its time terms is `super::time`; the walks over atoms and
+//! variables are `aspire_syntax::visit`.
 //!
 //! # Invariants
 //! - Grounding `base`, then `step(0..H)`, then `now(k)` yields, after the release of
@@ -67,18 +69,21 @@
 //! - A time step's rules read the history only at their own times, so `step(t)` for a
 //!   `t` past every recorded step grounds the same whichever later history is added
 //!   after it (the agent grounds the next horizon's time step ahead,
-//!   `session::Config::ground_ahead`).
-//! - [`split`] refuses (returns `Err`) any statement it cannot place soundly: two time
+//!   `reasoner::Config::ground_ahead`).
+//! - [`split`] refuses ([`Error::Unsplittable`]) any statement it cannot place soundly: two time
 //!   variables, time inside an aggregate, a head earlier than its body, a non-AIA
 //!   statement that uses an atom the AIA rules define but that is not declared. The
 //!   agent then reasons one-shot.
 
+use super::time::{Place, Pred, Time, guard_var, past_pattern, pred, static_head};
+use crate::error::Error;
 use aspire_base::{HashSet, Span, StrId};
 use aspire_program::SymbolTable;
 use aspire_syntax::ast::{
     Atom, BinOp, BodyLiteral, CmpOp, Comparison, External, Guard, Head, Ident, Literal,
     LiteralKind, Program, ProgramDecl, Sign, Statement, StatementKind, Term, TermKind,
 };
+use aspire_syntax::visit;
 
 /// The parameter of the step part (a constant no domain uses).
 pub const STEP_PARAM: &str = "aspire_t";
@@ -103,9 +108,6 @@ explaining(aspire_k).
 #external activity_goal(AN,G) : activity_name(AN), possible_goal(G).
 ";
 
-/// A predicate: name, arity, classical negation.
-type Pred = (StrId, usize, bool);
-
 /// The mind program in parts.
 #[derive(Clone, Debug)]
 pub struct Split {
@@ -117,36 +119,9 @@ pub struct Split {
     pub symbols: SymbolTable,
 }
 
-/// Where a statement goes.
-enum Place {
-    Base,
-    /// `step(t)`, with `V = t - c` added when `Some((V, c))`.
-    Step(Option<(StrId, i32)>),
-    /// `step(c)` for a statement with constant times only.
-    StepAt(i32),
-    /// `now(k)`, with `V = k` added when `Some(V)`.
-    Now(Option<StrId>),
-    /// `past(i)`: a rule about the past, see [`past_pattern`].
-    Past(PastRule),
-}
-
-/// An AIA rule `h :- current_step(V), I < V, B.` (or `I <= V`) in which `V` occurs
-/// nowhere else: its instances at step k are those of step k-1 and the ones for
-/// `I = k-1` (the history of a past step never changes), so it needs no guard.
-struct PastRule {
-    /// The index of the body literal `current_step(V)`.
-    guard: usize,
-    /// The index of the comparison `I < V`.
-    cmp: usize,
-    /// The past time variable `I`.
-    var: StrId,
-    /// `I <= V` rather than `I < V`.
-    or_equal: bool,
-}
-
 /// Splits `mind` (whose statements from `aia_start` on are the AIA rules) into parts.
-pub fn split(mind: &Program, aia_start: usize, symbols: &SymbolTable) -> Result<Split, String> {
-    let dropped = crate::unread::unread_statements(mind);
+pub fn split(mind: &Program, aia_start: usize, symbols: &SymbolTable) -> Result<Split, Error> {
+    let dropped = super::unread::unread_statements(mind);
     let aia_start = aia_start
         - dropped[..aia_start.min(dropped.len())]
             .iter()
@@ -181,7 +156,7 @@ pub fn split(mind: &Program, aia_start: usize, symbols: &SymbolTable) -> Result<
         // The history: a time step's rules may read it only at their own times (a
         // statement reading it at another time has two time variables, and the split
         // refuses it), so a time step beyond the last recorded one is grounded the same
-        // before the history of later steps is added (`session::Config::ground_ahead`).
+        // before the history of later steps is added (`reasoner::Config::ground_ahead`).
         ("obs", 3, false),
         ("hpd", 3, false),
         ("attempt", 2, false),
@@ -219,7 +194,7 @@ pub fn split(mind: &Program, aia_start: usize, symbols: &SymbolTable) -> Result<
                 Some(p) => Place::Past(p),
                 None => Place::Now(Some(v)),
             });
-            heads(st, &mut |a| {
+            visit::head_atoms(st, &mut |a| {
                 now_defined.insert(pred(a));
             });
         }
@@ -231,13 +206,13 @@ pub fn split(mind: &Program, aia_start: usize, symbols: &SymbolTable) -> Result<
                 continue;
             }
             let mut uses = false;
-            body_atoms(st, &mut |a, _| {
+            visit::body_atoms(st, &mut |a, _| {
                 let p = pred(a);
                 uses |= now_defined.contains(&p) && !declared.contains(&p);
             });
             if uses {
                 places[i] = Some(Place::Now(None));
-                heads(st, &mut |a| {
+                visit::head_atoms(st, &mut |a| {
                     now_defined.insert(pred(a));
                 });
                 grew = true;
@@ -266,19 +241,26 @@ pub fn split(mind: &Program, aia_start: usize, symbols: &SymbolTable) -> Result<
                     st.kind,
                     StatementKind::Program(_) | StatementKind::Include(_)
                 ) {
-                    return Err(format!("a part or include in the mind program: {}", text()));
+                    return Err(Error::Unsplittable(format!(
+                        "a part or include in the mind program: {}",
+                        text()
+                    )));
                 }
                 let mut bad = None;
-                body_atoms(st, &mut |a, _| {
+                visit::body_atoms(st, &mut |a, _| {
                     let p = pred(a);
                     if now_defined.contains(&p) && !declared.contains(&p) {
                         bad = Some(p);
                     }
                 });
                 if bad.is_some() {
-                    return Err(format!("uses an atom of the AIA rules: {}", text()));
+                    return Err(Error::Unsplittable(format!(
+                        "uses an atom of the AIA rules: {}",
+                        text()
+                    )));
                 }
-                time.place(st).map_err(|e| format!("{e}: {}", text()))?
+                time.place(st)
+                    .map_err(|e| Error::Unsplittable(format!("{e}: {}", text())))?
             }
         };
         places_of.push(matches!(place, Place::Now(_)));
@@ -317,7 +299,7 @@ pub fn split(mind: &Program, aia_start: usize, symbols: &SymbolTable) -> Result<
                     now.push(st);
                 }
                 let mut st = st.clone();
-                if let Some(body) = body_of_mut(&mut st) {
+                if let Some(body) = visit::body_mut(&mut st) {
                     let (a, b) = (p.guard.max(p.cmp), p.guard.min(p.cmp));
                     body.remove(a);
                     body.remove(b);
@@ -369,194 +351,9 @@ pub fn split(mind: &Program, aia_start: usize, symbols: &SymbolTable) -> Result<
     })
 }
 
-/// The time analysis of statements.
-struct Time {
-    /// Each time predicate and the index of its time argument.
-    preds: Vec<(Pred, usize)>,
-}
-
-impl Time {
-    /// The time term of `a`, if `a` is an atom of a time predicate.
-    fn term<'a>(&self, a: &'a Atom) -> Option<&'a Term> {
-        let p = pred(a);
-        self.preds
-            .iter()
-            .find(|(q, _)| *q == p)
-            .map(|&(_, i)| &a.args[i])
-    }
-
-    /// Where `st` goes, from its time terms.
-    fn place(&self, st: &Statement) -> Result<Place, &'static str> {
-        if !matches!(
-            st.kind,
-            StatementKind::Rule(_) | StatementKind::CrRule(_) | StatementKind::Weak(_)
-        ) {
-            return Ok(Place::Base);
-        }
-        let mut var: Option<StrId> = None;
-        let mut offsets: Vec<i32> = Vec::new();
-        let mut consts: Vec<i32> = Vec::new();
-        let mut error = None;
-        let mut head_offset: Option<Option<i32>> = None;
-        let mut visit = |a: &Atom, nested: bool, is_head: bool| {
-            let Some(t) = self.term(a) else { return };
-            if nested {
-                error = Some("a time atom inside an aggregate or condition");
-                return;
-            }
-            match offset(t) {
-                Some((Some(v), c)) => {
-                    if var.is_some_and(|w| w != v) {
-                        error = Some("two time variables");
-                    }
-                    var = Some(v);
-                    offsets.push(c);
-                    if is_head {
-                        head_offset = Some(Some(c));
-                    }
-                }
-                Some((None, c)) => {
-                    consts.push(c);
-                    if is_head {
-                        head_offset = Some(None);
-                    }
-                }
-                None => error = Some("a time term that is not V + c"),
-            }
-        };
-        heads(st, &mut |a| visit(a, false, true));
-        body_atoms(st, &mut |a, nested| visit(a, nested, false));
-        if let Some(e) = error {
-            return Err(e);
-        }
-        match var {
-            None if consts.is_empty() => Ok(Place::Base),
-            None => Ok(Place::StepAt(*consts.iter().max().expect("not empty"))),
-            Some(_) if !consts.is_empty() => Err("a time variable and a constant time"),
-            Some(v) => {
-                let cmax = *offsets.iter().max().expect("not empty");
-                if let Some(Some(h)) = head_offset
-                    && h != cmax
-                {
-                    return Err("a head earlier than its body");
-                }
-                Ok(Place::Step(Some((v, cmax))))
-            }
-        }
-    }
-}
-
-/// `V + c`, `V - c`, `V` → `(Some(V), c)`; an integer `c` → `(None, c)`.
-fn offset(t: &Term) -> Option<(Option<StrId>, i32)> {
-    match &t.kind {
-        TermKind::Var(v) => Some((Some(*v), 0)),
-        TermKind::Int(c) => Some((None, *c)),
-        TermKind::Binary(op @ (BinOp::Add | BinOp::Sub), l, r) => match (&l.kind, &r.kind) {
-            (TermKind::Var(v), TermKind::Int(c)) => {
-                Some((Some(*v), if *op == BinOp::Add { *c } else { -*c }))
-            }
-            _ => None,
-        },
-        _ => None,
-    }
-}
-
-fn pred(a: &Atom) -> Pred {
-    (a.name, a.args.len(), a.negated)
-}
-
-/// The variable `V` of a positive body literal `current_step(V)`.
-fn guard_var(st: &Statement, current_step: StrId) -> Option<StrId> {
-    let body = body_of(st)?;
-    body.iter().find_map(|l| match l {
-        BodyLiteral::Literal(Literal {
-            sign: Sign::Pos,
-            kind: LiteralKind::Atom(a),
-            ..
-        }) if a.name == current_step && a.args.len() == 1 && !a.negated => match a.args[0].kind {
-            TermKind::Var(v) => Some(v),
-            _ => None,
-        },
-        _ => None,
-    })
-}
-
-/// The [`PastRule`] form of `st`, whose guard is `current_step(v)`, if it has it.
-fn past_pattern(st: &Statement, v: StrId, current_step: StrId) -> Option<PastRule> {
-    let StatementKind::Rule(r) = &st.kind else {
-        return None;
-    };
-    let mut guard = None;
-    let mut cmp = None;
-    for (j, b) in r.body.iter().enumerate() {
-        let BodyLiteral::Literal(l) = b else {
-            if body_literal_mentions(b, v) {
-                return None;
-            }
-            continue;
-        };
-        match &l.kind {
-            LiteralKind::Atom(a)
-                if l.sign == Sign::Pos && a.name == current_step && guard.is_none() =>
-            {
-                guard = Some(j)
-            }
-            LiteralKind::Comparison(c)
-                if l.sign == Sign::Pos
-                    && cmp.is_none()
-                    && c.guards.len() == 1
-                    && matches!(c.guards[0].op, CmpOp::Lt | CmpOp::Le)
-                    && matches!(c.guards[0].term.kind, TermKind::Var(w) if w == v) =>
-            {
-                let TermKind::Var(i) = c.left.kind else {
-                    return None;
-                };
-                cmp = Some((j, i, c.guards[0].op == CmpOp::Le));
-            }
-            _ if mentions(l, v) => return None,
-            _ => {}
-        }
-    }
-    let mut in_head = false;
-    heads(st, &mut |a| {
-        in_head |= a.args.iter().any(|t| term_mentions(t, v));
-    });
-    let (guard, (cmp, var, or_equal)) = (guard?, cmp?);
-    (!in_head).then_some(PastRule {
-        guard,
-        cmp,
-        var,
-        or_equal,
-    })
-}
-
-/// Whether a body literal that is not a plain literal mentions variable `v`.
-fn body_literal_mentions(b: &BodyLiteral, v: StrId) -> bool {
-    match b {
-        BodyLiteral::Literal(l) => mentions(l, v),
-        BodyLiteral::Conditional(c) => {
-            mentions(&c.literal, v) || c.condition.iter().any(|l| mentions(l, v))
-        }
-        BodyLiteral::Aggregate(a) => {
-            a.elements.iter().any(|e| {
-                e.terms.iter().any(|t| term_mentions(t, v))
-                    || e.condition.iter().any(|l| mentions(l, v))
-            }) || a
-                .left
-                .iter()
-                .chain(&a.right)
-                .any(|g| term_mentions(&g.term, v))
-        }
-        BodyLiteral::Set(s) => s
-            .elements
-            .iter()
-            .any(|c| mentions(&c.literal, v) || c.condition.iter().any(|l| mentions(l, v))),
-    }
-}
-
 /// Changes the operator of the comparison at body index `j`.
 fn set_cmp_op(st: &mut Statement, j: usize, op: CmpOp) {
-    if let Some(body) = body_of_mut(st)
+    if let Some(body) = visit::body_mut(st)
         && let Some(BodyLiteral::Literal(Literal {
             kind: LiteralKind::Comparison(c),
             ..
@@ -566,124 +363,11 @@ fn set_cmp_op(st: &mut Statement, j: usize, op: CmpOp) {
     }
 }
 
-fn body_of(st: &Statement) -> Option<&Vec<BodyLiteral>> {
-    match &st.kind {
-        StatementKind::Rule(r) => Some(&r.body),
-        StatementKind::CrRule(r) => Some(&r.body),
-        StatementKind::Weak(w) => Some(&w.body),
-        _ => None,
-    }
-}
-
-fn body_of_mut(st: &mut Statement) -> Option<&mut Vec<BodyLiteral>> {
-    match &mut st.kind {
-        StatementKind::Rule(r) => Some(&mut r.body),
-        StatementKind::CrRule(r) => Some(&mut r.body),
-        StatementKind::Weak(w) => Some(&mut w.body),
-        _ => None,
-    }
-}
-
-/// Calls `f` on each head atom of `st`.
-fn heads(st: &Statement, f: &mut dyn FnMut(&Atom)) {
-    let head = match &st.kind {
-        StatementKind::Rule(r) => &r.head,
-        StatementKind::CrRule(r) => &r.head,
-        _ => return,
-    };
-    let mut lit = |l: &Literal| {
-        if let LiteralKind::Atom(a) = &l.kind
-            && l.sign == Sign::Pos
-        {
-            f(a);
-        }
-    };
-    match head {
-        Head::Empty => {}
-        Head::Literal(l) => lit(l),
-        Head::Disjunction(cs) => cs.iter().for_each(|c| lit(&c.literal)),
-        Head::Choice(s) => s.elements.iter().for_each(|c| lit(&c.literal)),
-        Head::Aggregate(a) => a.elements.iter().for_each(|e| lit(&e.literal.literal)),
-    }
-}
-
-/// Calls `f(atom, nested)` on each atom of the body of `st` (and of head conditions,
-/// nested).
-pub(crate) fn body_atoms(st: &Statement, f: &mut dyn FnMut(&Atom, bool)) {
-    let lit = |l: &Literal, nested: bool, f: &mut dyn FnMut(&Atom, bool)| {
-        if let LiteralKind::Atom(a) = &l.kind {
-            f(a, nested);
-        }
-    };
-    if let Some(body) = body_of(st) {
-        for b in body {
-            body_literal_atoms(b, f);
-        }
-    }
-    let head = match &st.kind {
-        StatementKind::Rule(r) => &r.head,
-        StatementKind::CrRule(r) => &r.head,
-        _ => return,
-    };
-    match head {
-        Head::Disjunction(cs) => cs
-            .iter()
-            .for_each(|c| c.condition.iter().for_each(|l| lit(l, true, f))),
-        Head::Choice(s) => s
-            .elements
-            .iter()
-            .for_each(|c| c.condition.iter().for_each(|l| lit(l, true, f))),
-        Head::Aggregate(a) => a
-            .elements
-            .iter()
-            .for_each(|e| e.literal.condition.iter().for_each(|l| lit(l, true, f))),
-        _ => {}
-    }
-}
-
-/// Calls `f(atom, nested)` on each atom of the body literal `b`.
-pub(crate) fn body_literal_atoms(b: &BodyLiteral, f: &mut dyn FnMut(&Atom, bool)) {
-    let lit = |l: &Literal, nested: bool, f: &mut dyn FnMut(&Atom, bool)| {
-        if let LiteralKind::Atom(a) = &l.kind {
-            f(a, nested);
-        }
-    };
-    match b {
-        BodyLiteral::Literal(l) => lit(l, false, f),
-        BodyLiteral::Conditional(c) => {
-            lit(&c.literal, true, f);
-            c.condition.iter().for_each(|l| lit(l, true, f));
-        }
-        BodyLiteral::Aggregate(a) => {
-            for e in &a.elements {
-                e.condition.iter().for_each(|l| lit(l, true, f));
-            }
-        }
-        BodyLiteral::Set(s) => {
-            for c in &s.elements {
-                lit(&c.literal, true, f);
-                c.condition.iter().for_each(|l| lit(l, true, f));
-            }
-        }
-    }
-}
-
-/// Whether `st` has a head atom and none of its head atoms has a time.
-fn static_head(st: &Statement, time: &Time) -> bool {
-    let mut any = false;
-    let mut timed = false;
-    heads(st, &mut |a| {
-        any = true;
-        timed |= time.term(a).is_some();
-    });
-    any && !timed
-}
-
 /// `#external h : B'.` for a statement `h :- B.` of a step part with a static head,
 /// `B'` the literals of `B` without time variable `v` (positive atoms and comparisons).
-fn declaration(st: &Statement, v: StrId, time: &Time) -> Result<Statement, String> {
+fn declaration(st: &Statement, v: StrId, time: &Time) -> Result<Statement, Error> {
     let StatementKind::Rule(r) = &st.kind else {
-        return Err("a static head outside a rule".into());
+        return Err(Error::Unsplittable("a static head outside a rule".into()));
     };
     let Head::Literal(Literal {
         kind: LiteralKind::Atom(head),
@@ -691,7 +375,9 @@ fn declaration(st: &Statement, v: StrId, time: &Time) -> Result<Statement, Strin
         ..
     }) = &r.head
     else {
-        return Err("a static head that is not one atom".into());
+        return Err(Error::Unsplittable(
+            "a static head that is not one atom".into(),
+        ));
     };
     let body: Vec<BodyLiteral> = r
         .body
@@ -699,9 +385,9 @@ fn declaration(st: &Statement, v: StrId, time: &Time) -> Result<Statement, Strin
         .filter(|b| match b {
             BodyLiteral::Literal(l) => match &l.kind {
                 LiteralKind::Atom(a) => {
-                    l.sign == Sign::Pos && time.term(a).is_none() && !mentions(l, v)
+                    l.sign == Sign::Pos && time.term(a).is_none() && !visit::literal_mentions(l, v)
                 }
-                LiteralKind::Comparison(_) => !mentions(l, v),
+                LiteralKind::Comparison(_) => !visit::literal_mentions(l, v),
                 LiteralKind::Boolean(_) => false,
             },
             _ => false,
@@ -717,31 +403,6 @@ fn declaration(st: &Statement, v: StrId, time: &Time) -> Result<Statement, Strin
             value: None,
         })),
     })
-}
-
-/// Whether term `t` mentions variable `v`.
-fn term_mentions(t: &Term, v: StrId) -> bool {
-    let term = term_mentions;
-    match &t.kind {
-        TermKind::Var(w) => *w == v,
-        TermKind::Function { args, .. } | TermKind::Call { args, .. } => {
-            args.iter().any(|a| term(a, v))
-        }
-        TermKind::Tuple(ts) | TermKind::Pool(ts) => ts.iter().any(|a| term(a, v)),
-        TermKind::Unary(_, t) => term(t, v),
-        TermKind::Binary(_, l, r) | TermKind::Interval(l, r) => term(l, v) || term(r, v),
-        _ => false,
-    }
-}
-
-/// Whether literal `l` mentions variable `v`.
-fn mentions(l: &Literal, v: StrId) -> bool {
-    let term = term_mentions;
-    match &l.kind {
-        LiteralKind::Atom(a) => a.args.iter().any(|t| term(t, v)),
-        LiteralKind::Comparison(c) => term(&c.left, v) || c.guards.iter().any(|g| term(&g.term, v)),
-        LiteralKind::Boolean(_) => false,
-    }
 }
 
 fn constant(name: StrId, span: Span) -> Term {
@@ -780,7 +441,7 @@ fn minus(t: Term, c: i32, span: Span) -> Term {
 /// Adds the body literal `left = right` to `st`.
 fn add_test(st: &mut Statement, left: Term, right: Term) {
     let span = st.span;
-    if let Some(body) = body_of_mut(st) {
+    if let Some(body) = visit::body_mut(st) {
         body.push(BodyLiteral::Literal(Literal {
             span,
             sign: Sign::Pos,
@@ -836,13 +497,13 @@ fn rename_now_local(
                 elsewhere.insert(pred(a));
             }
         };
-        heads(st, &mut |a| {
+        visit::head_atoms(st, &mut |a| {
             touch(a);
             if is_now {
                 defined.insert(pred(a));
             }
         });
-        body_atoms(st, &mut |a, _| touch(a));
+        visit::body_atoms(st, &mut |a, _| touch(a));
     }
     let local: HashSet<Pred> = defined
         .into_iter()
@@ -852,51 +513,12 @@ fn rename_now_local(
         return;
     }
     for st in now {
-        atoms_mut(st, &mut |a| {
+        visit::atoms_mut(st, &mut |a| {
             if local.contains(&pred(a)) {
                 let sp = a.span;
                 a.args.push(constant(now_param, sp));
             }
         });
-    }
-}
-
-/// Calls `f` on every atom of `st`: head, body, conditions, aggregate elements.
-fn atoms_mut(st: &mut Statement, f: &mut dyn FnMut(&mut Atom)) {
-    fn lit(l: &mut Literal, f: &mut dyn FnMut(&mut Atom)) {
-        if let LiteralKind::Atom(a) = &mut l.kind {
-            f(a);
-        }
-    }
-    fn cond(c: &mut aspire_syntax::ast::ConditionalLiteral, f: &mut dyn FnMut(&mut Atom)) {
-        lit(&mut c.literal, f);
-        c.condition.iter_mut().for_each(|l| lit(l, f));
-    }
-    if let Some(body) = body_of_mut(st) {
-        for b in body {
-            match b {
-                BodyLiteral::Literal(l) => lit(l, f),
-                BodyLiteral::Conditional(c) => cond(c, f),
-                BodyLiteral::Aggregate(a) => {
-                    for e in &mut a.elements {
-                        e.condition.iter_mut().for_each(|l| lit(l, f));
-                    }
-                }
-                BodyLiteral::Set(s) => s.elements.iter_mut().for_each(|c| cond(c, f)),
-            }
-        }
-    }
-    let head = match &mut st.kind {
-        StatementKind::Rule(r) => &mut r.head,
-        StatementKind::CrRule(r) => &mut r.head,
-        _ => return,
-    };
-    match head {
-        Head::Empty => {}
-        Head::Literal(l) => lit(l, f),
-        Head::Disjunction(cs) => cs.iter_mut().for_each(|c| cond(c, f)),
-        Head::Choice(s) => s.elements.iter_mut().for_each(|c| cond(c, f)),
-        Head::Aggregate(a) => a.elements.iter_mut().for_each(|e| cond(&mut e.literal, f)),
     }
 }
 

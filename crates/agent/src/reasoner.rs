@@ -1,0 +1,234 @@
+//! One reasoning step: interpret the observations and find the intended action.
+//!
+//! The seed's AIA loop has two reasoning tasks per step, interpreting observations
+//! (diagnosis, rules 39-41) and finding an intended action (rules 42-68). As NOTES.md
+//! allows, both run in ONE call per step: the program is the mind (domain + TI + goal +
+//! AIA), the history, `current_step(k)`, `explaining(k)` and the steps `0..k+max_len+1`,
+//! and its optimal answer set — lexicographically fewest unobserved exogenous actions,
+//! then the soft defaults, then no futility, then the shortest plan — gives
+//!
+//! - the diagnosis: the `unobserved(A, I)` atoms,
+//! - the beliefs: the physical fluents that `holds(F, k)`,
+//! - the intended action: `intended_action(A, k)`,
+//! - for `start(AN)`: the new activity's plan, `activity_component(AN, K, A)`.
+//!
+//! `max_name` is the number of activities started so far plus one, so the candidate of
+//! rule 54 is always a fresh name.
+//!
+//! Two reasoners make that call ([`Reasoner`]): the one-shot reasoner
+//! ([`crate::one_shot`]) grounds the whole program at every step; the incremental one
+//! ([`crate::incremental`], the default) grounds only what is new in one engine session
+//! per run. [`new`] picks one for a [`Config`]; both read the decision from the best
+//! model the same way ([`read`]).
+
+use crate::domain::Knowledge;
+use crate::error::Error;
+use crate::history::History;
+use crate::terms::{binary_at, import};
+use aspire_engine::{Control, Symbol, SymbolRef, SymbolTable};
+use std::time::Duration;
+
+/// A reasoner: one decision per reasoning step.
+pub trait Reasoner {
+    /// Reasons at step `k` over `history` (which extends the history of earlier calls),
+    /// with plans of at most `max_len` actions; the decision's terms are interned in
+    /// the history's symbol table.
+    fn decide(
+        &mut self,
+        knowledge: &Knowledge,
+        history: &mut History,
+        k: u32,
+        max_len: u32,
+    ) -> Result<Decision, Error>;
+}
+
+/// Options of the reasoner.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Config {
+    /// Reason incrementally (one session per run) instead of grounding the whole
+    /// program at every step. [default true: each step grounds only its history, the
+    /// time step its horizon adds and its AIA rules, and the solver's program after
+    /// fact propagation is smaller than the one-shot program; see docs/PERFORMANCE.md,
+    /// "Agent"]
+    pub incremental: bool,
+    /// Activity names a session has beyond the ones needed when it is made (each one
+    /// makes every step's program bigger; a session without spare names is made anew
+    /// when an activity starts, and its first step grounds everything). [default 2:
+    /// the six scenarios start at most two activities] [range 0..]
+    pub spare_names: u32,
+    /// In incremental mode, decide the first step of a session one-shot while a second
+    /// thread grounds in the new session what the next step needs
+    /// (`incremental::Session::start`); the session takes over at the next step.
+    /// [default true: a session's first step grounds everything it will extend, and
+    /// its externals make that about three times the one-shot program of the step]
+    pub background_start: bool,
+    /// In incremental mode, ground the next step's new time step (`step(t)` for the
+    /// horizon of step k+1) in a second thread while step k solves (its solving half
+    /// lent, `aspire_engine::Cumulative::lend_solver`); the call waits for the thread
+    /// after its search if the grounding is not done ([`StepStats::wait`]), and the
+    /// thread takes the step into the session's program while the robot acts (the next
+    /// call waits for that too). The time step's rules read the history only at their
+    /// own times, past every recorded step, and no atom of the now part that is not
+    /// external (the split's invariants, `incremental::split`), so grounded before the
+    /// next step's history and now part they have the same instances; the atoms are
+    /// numbered in another order (which changes the search), and a few atoms without
+    /// rules (false) differ. [default true: grounded while the step solves, the time
+    /// step costs the next step nothing but a wait that is rarely more than a few
+    /// microseconds]
+    pub ground_ahead: bool,
+}
+
+impl Default for Config {
+    fn default() -> Config {
+        Config {
+            incremental: true,
+            spare_names: 2,
+            background_start: true,
+            ground_ahead: true,
+        }
+    }
+}
+
+impl Config {
+    /// The one-shot reasoner: the whole program grounded and solved at every step.
+    pub fn one_shot() -> Config {
+        Config {
+            incremental: false,
+            ..Config::default()
+        }
+    }
+}
+
+/// The outcome of one reasoning step; its terms are symbols of the history's table.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Decision {
+    /// The intended action; `None` when the program has no answer set.
+    pub intended: Option<Symbol>,
+    /// The unobserved exogenous actions assumed, `(action, step)`, sorted by the
+    /// printed action, then by step.
+    pub diagnosis: Vec<(Symbol, u32)>,
+    /// The physical fluents believed to hold at the current step, sorted as printed.
+    pub beliefs: Vec<Symbol>,
+    /// For `start(AN)`: the plan of the new activity.
+    pub plan: Vec<Symbol>,
+    /// The optimal cost vector (highest priority first).
+    pub costs: Vec<i64>,
+    /// Measurements of the call.
+    pub stats: StepStats,
+}
+
+/// Per-step measurements (`--stats`).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct StepStats {
+    /// Time the call waited for the second thread (see [`Config`]): for work begun
+    /// before it (the session's first grounding, taking in the time step grounded
+    /// ahead), and for the time step it grounds while this call solves.
+    pub wait: Duration,
+    /// Time the second thread spent on work for this call (not part of the call's
+    /// latency but for the wait: it ran while the robot acted and observed, or while
+    /// this call solved).
+    pub ahead: Duration,
+    /// Grounding time.
+    pub ground: Duration,
+    /// Solving time.
+    pub solve: Duration,
+    /// Ground atoms.
+    pub atoms: u32,
+    /// Ground rules.
+    pub rules: usize,
+}
+
+impl StepStats {
+    /// The step's reasoning latency: waiting, grounding and solving.
+    pub fn latency(&self) -> Duration {
+        self.wait + self.ground + self.solve
+    }
+}
+
+/// The decision in the optimal model `best` (its shown symbols and costs, of `ctl`'s
+/// table) of a reasoning call at step `k`, its terms imported into `into`; a decision
+/// without an intended action when the program has no answer set.
+pub fn read(
+    ctl: &Control,
+    knowledge: &Knowledge,
+    best: Option<(Vec<Symbol>, Vec<i64>)>,
+    stats: StepStats,
+    k: u32,
+    into: &mut SymbolTable,
+) -> Decision {
+    let Some((model, costs)) = best else {
+        return Decision {
+            stats,
+            ..Decision::default()
+        };
+    };
+    let t = ctl.symbols();
+    let k = k as i32;
+    let mut intended = None;
+    // Printed, to sort as the trace prints them.
+    let mut diagnosis: Vec<(String, u32, Symbol)> = Vec::new();
+    let mut beliefs: Vec<(String, Symbol)> = Vec::new();
+    for &s in &model {
+        if let Some((a, i)) = binary_at(t, s, "intended_action") {
+            if i == k {
+                intended = Some(a);
+            }
+        } else if let Some((a, i)) = binary_at(t, s, "unobserved") {
+            diagnosis.push((t.to_string(a), i as u32, a));
+        } else if let Some((f, i)) = binary_at(t, s, "holds")
+            && i == k
+        {
+            let text = t.to_string(f);
+            if knowledge.fluents.contains(&text) {
+                beliefs.push((text, f));
+            }
+        }
+    }
+    diagnosis.sort_by(|x, y| (&x.0, x.1).cmp(&(&y.0, y.1)));
+    diagnosis.dedup_by(|x, y| (&x.0, x.1) == (&y.0, y.1));
+    beliefs.sort_by(|x, y| x.0.cmp(&y.0));
+    beliefs.dedup_by(|x, y| x.0 == y.0);
+    let plan = match intended.map(|a| t.get(a)) {
+        Some(SymbolRef::Fun {
+            name,
+            args: &[activity],
+            negative: false,
+        }) if t.str(name) == "start" => plan_of(t, &model, activity),
+        _ => Vec::new(),
+    };
+    Decision {
+        intended: intended.map(|a| import(t, a, into)),
+        diagnosis: diagnosis
+            .into_iter()
+            .map(|(_, i, a)| (import(t, a, into), i))
+            .collect(),
+        beliefs: beliefs
+            .into_iter()
+            .map(|(_, f)| import(t, f, into))
+            .collect(),
+        plan: plan.into_iter().map(|a| import(t, a, into)).collect(),
+        costs,
+        stats,
+    }
+}
+
+/// The components `activity_component(AN, K, A)` of activity `name`, by `K` (then as
+/// printed).
+fn plan_of(t: &SymbolTable, model: &[Symbol], name: Symbol) -> Vec<Symbol> {
+    let mut comps: Vec<(i32, String, Symbol)> = Vec::new();
+    for &s in model {
+        if let SymbolRef::Fun {
+            name: n,
+            args: &[activity, k, a],
+            negative: false,
+        } = t.get(s)
+            && t.str(n) == "activity_component"
+            && activity == name
+            && let Some(k) = k.as_int()
+        {
+            comps.push((k, t.to_string(a), a));
+        }
+    }
+    comps.sort_by(|x, y| (x.0, &x.1).cmp(&(y.0, &y.1)));
+    comps.into_iter().map(|(_, _, a)| a).collect()
+}
