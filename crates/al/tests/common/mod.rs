@@ -17,8 +17,6 @@
 
 #![allow(dead_code)]
 
-pub mod agent;
-
 use aspire_base::{SourceMap, Strings};
 use aspire_syntax::ast::*;
 use std::io::Write as _;

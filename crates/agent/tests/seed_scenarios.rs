@@ -1,14 +1,15 @@
 //! The robot of the seed through the six scenarios of its section 1.2, run by the
-//! minimal loop of `common::agent` over `domain/robot.al`, `domain/ti.al` and
-//! `domain/aia.lp`, with NOTES.md's observation model and event steps; then the gaps
-//! NOTES.md lists (abandon before any activity, a goal that already holds, re-adopting
-//! the plan of a stopped activity), decided as a sensible agent would.
+//! minimal loop of `seed` over `domain/robot.al`, `domain/ti.al` and `domain/aia.lp`,
+//! with NOTES.md's observation model and event steps; then the gaps NOTES.md lists
+//! (abandon before any activity, a goal that already holds, re-adopting the plan of a
+//! stopped activity), decided as a sensible agent would.
 //!
-//! These test the library files; the agent of issue 8 has its own scenario tests.
+//! These test the library files with a loop of their own; `scenarios.rs` tests the
+//! agent on the same scenarios.
 
-mod common;
+mod seed;
 
-use common::agent::{Run, Scenario, run};
+use seed::{Run, Scenario, run};
 
 const BOOKS: [&str; 2] = ["book1", "book2"];
 
@@ -52,8 +53,8 @@ const KITCHEN: &str = "my_goal if loc(book1, kitchen).";
 const TIDY: &str = "my_goal if loc(book1, library), loc(book2, library).";
 
 fn play(case: &Case) -> Option<Run> {
-    let domain = common::robot_with_ti(&[("goal.al", case.goal)]);
-    let aia = common::cr_to_clingo(aspire_al::AIA_LP);
+    let domain = seed::robot_with_ti(&[("goal.al", case.goal)]);
+    let aia = seed::cr_to_clingo(aspire_al::AIA_LP);
     let own = |l: &[(usize, &str)]| {
         l.iter()
             .map(|(k, a)| (*k, a.to_string()))

@@ -1,14 +1,14 @@
 //! The Theory of Intentions is a library: it works, unchanged, with a physical domain
 //! other than the robot's. The courier of `tests/domains/courier.al` is compiled with
-//! `domain/ti.al` and a goal, and driven by the minimal loop of `common::agent` over the
-//! AIA rules: the agent starts an activity with the 3-action plan, executes it step by
+//! `domain/ti.al` and a goal, and driven by the minimal loop of `seed` over the AIA
+//! rules: the agent starts an activity with the 3-action plan, executes it step by
 //! step, and finishes when the parcel is delivered. The test takes the physical fluents
 //! it observes from the compiled domain's signature (`Domain::instances`).
 
-mod common;
+mod seed;
 
 use aspire_base::{SourceMap, Strings};
-use common::agent::{Scenario, run};
+use seed::{Scenario, run};
 
 const COURIER: &str = include_str!("domains/courier.al");
 const GOAL: &str = "my_goal if at(p1, shop), -loaded(van1, p1).";
@@ -76,7 +76,7 @@ fn the_courier_fills_the_physical_sorts() {
 #[test]
 fn the_courier_agent_delivers_the_parcel() {
     let (domain, fluents) = courier();
-    let aia = common::cr_to_clingo(aspire_al::AIA_LP);
+    let aia = seed::cr_to_clingo(aspire_al::AIA_LP);
     // The courier sees everything.
     let observe = |state: &[String], k: usize| -> Vec<String> {
         fluents
