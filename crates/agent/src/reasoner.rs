@@ -17,9 +17,9 @@
 //!
 //! Two reasoners make that call ([`Reasoner`]): the one-shot reasoner
 //! ([`crate::one_shot`]) grounds the whole program at every step; the incremental one
-//! ([`crate::incremental`], the default) grounds only what is new in one engine session
-//! per run. [`new`] picks one for a [`Config`]; both read the decision from the best
-//! model the same way ([`read`]).
+//! ([`crate::incremental`], the default) grounds only what is new in one session per
+//! run. The control loop picks one for a [`Config`]; both read the decision from the
+//! best model the same way ([`read`]).
 
 use crate::domain::Knowledge;
 use crate::error::Error;

@@ -1,10 +1,10 @@
-//! Incremental reasoning (one cumulative engine session per run, `incremental/`) must
-//! behave like one-shot reasoning (the whole program grounded at every step): the same
-//! actions, results, plans, outcome and final state at every step of the six scenarios,
-//! and an equally good run in a small corridor world; with each step grounded in its
-//! own call, with the next time step grounded ahead in a second thread, and with the default reasoner (whose sessions' first steps are
-//! reasoned one-shot while the session grounds them in a second thread, and which
-//! grounds ahead).
+//! Incremental reasoning (one session per run, `incremental/`) must behave like
+//! one-shot reasoning (the whole program grounded at every step): the same actions,
+//! results, plans, outcome and final state at every step of the six scenarios, and an
+//! equally good run in a small corridor world; with each step grounded in its own call,
+//! with the next time step grounded ahead in a second thread, and with the default
+//! reasoner (whose sessions' first steps are reasoned one-shot while the session
+//! grounds them in a second thread, and which grounds ahead).
 //!
 //! Ties: the two modes ground different (equivalent) programs, so where several answer
 //! sets are optimal they may pick different ones. Diagnoses differ so at a few steps

@@ -1,4 +1,4 @@
-//! The incremental reasoner: one engine session per run, each step grounding only what
+//! The incremental reasoner: one session per run, each step grounding only what
 //! is new.
 //!
 //! The mind program is split into parts once per scenario ([`split`], after the rules
