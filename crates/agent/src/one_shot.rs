@@ -68,7 +68,7 @@ pub fn decide(
     facts.push(fact(strings.intern("step"), vec![interval]));
     facts.push(fact(strings.intern("current_step"), vec![int(k as i32)]));
     facts.push(fact(strings.intern("explaining"), vec![int(k as i32)]));
-    ctl.add_ast(&Program { statements: facts });
+    ctl.add_program(Program { statements: facts });
     ctl.add_ast(&knowledge.mind);
     let t0 = Instant::now();
     if let Err(error) = ctl.ground() {

@@ -193,6 +193,11 @@ impl Control {
         self.fed_asts.push(program.clone());
     }
 
+    /// [`Control::add_ast`] for a program the caller hands over (not copied).
+    pub fn add_program(&mut self, program: aspire_syntax::ast::Program) {
+        self.fed_asts.push(program);
+    }
+
     /// Whether some file asked for clingo's incremental mode (`#include <incmode>.`).
     pub fn incmode(&self) -> bool {
         self.loader.incmode

@@ -57,9 +57,10 @@ use worker::{Job, Worker};
 pub struct Incremental {
     config: Config,
     split: Arc<Split>,
-    session: Option<Session>,
+    /// The session (boxed: it moves between the threads at every step).
+    session: Option<Box<Session>>,
     /// The second thread, made at the first background job and kept for the run.
-    worker: Option<Worker<Result<Session, Error>>>,
+    worker: Option<Worker<Result<Box<Session>, Error>>>,
     /// Whether the session is in the worker: grounding its first step (see
     /// `Config::background_start`) or the next time step (`Config::ground_ahead`).
     background: bool,
@@ -83,13 +84,13 @@ impl Incremental {
     }
 
     /// Hands `job` to the worker thread (made at the first job).
-    fn run_in_background(&mut self, job: Job<Result<Session, Error>>) {
+    fn run_in_background(&mut self, job: Job<Result<Box<Session>, Error>>) {
         self.worker.get_or_insert_with(Worker::new).run(job);
         self.background = true;
     }
 
     /// The session back from the worker.
-    fn joined(&mut self, k: u32) -> Result<Session, Error> {
+    fn joined(&mut self, k: u32) -> Result<Box<Session>, Error> {
         self.background = false;
         self.worker
             .as_ref()
@@ -122,7 +123,7 @@ impl Reasoner for Incremental {
                 let reach = k + u32::from(self.config.ground_ahead);
                 self.run_in_background(Box::new(move || {
                     let started = Instant::now();
-                    let mut session = Session::new(split, max_len, max_name);
+                    let mut session = Box::new(Session::new(split, max_len, max_name));
                     session.start(&exogenous, &past, k, reach)?;
                     // The engine's kept fact propagation, which the next step's solve
                     // call would otherwise build first.
@@ -134,7 +135,8 @@ impl Reasoner for Incremental {
                 decision.stats.wait = wait;
                 return Ok(decision);
             }
-            self.session = Some(Session::new(Arc::clone(&self.split), max_len, max_name));
+            let session = Session::new(Arc::clone(&self.split), max_len, max_name);
+            self.session = Some(Box::new(session));
         }
         let session = self.session.as_mut().expect("the session was just made");
         if !self.config.ground_ahead {

@@ -231,7 +231,7 @@ impl Session {
         self.calls += 1;
         let part_name = format!("aspire_history_{}", self.calls);
         let facts = self.history_part(history, &part_name);
-        self.ctl.add_ast(&facts);
+        self.ctl.add_program(facts);
         let symbols = self.ctl.symbols_mut();
         let mut parts = Vec::new();
         if !self.started {

@@ -98,8 +98,8 @@ use live::Live;
 pub struct Cumulative {
     /// Loads and grounds; its program holds all but the rules.
     ctl: Control,
-    /// The solving half; `None` while it is lent.
-    half: Option<Half>,
+    /// The solving half; `None` while it is lent (boxed: it moves at every loan).
+    half: Option<Box<Half>>,
     /// Grounding steps made while the solving half was lent, not yet part of the
     /// program ([`Cumulative::absorb`]).
     held: Vec<GroundProgram>,
@@ -124,10 +124,10 @@ impl Cumulative {
     pub fn with_symbols(options: Options, symbols: SymbolTable) -> Cumulative {
         Cumulative {
             ctl: Control::with_symbols(options, symbols),
-            half: Some(Half {
+            half: Some(Box::new(Half {
                 live: Live::new(),
                 solver: None,
-            }),
+            })),
             held: Vec::new(),
         }
     }
@@ -152,6 +152,11 @@ impl Cumulative {
     /// Adds a parsed program (see [`Control::add_ast`]).
     pub fn add_ast(&mut self, program: &aspire_syntax::ast::Program) {
         self.ctl.add_ast(program);
+    }
+
+    /// Adds a parsed program the caller hands over (see [`Control::add_program`]).
+    pub fn add_program(&mut self, program: aspire_syntax::ast::Program) {
+        self.ctl.add_program(program);
     }
 
     /// Grounds the `base` part of everything added so far.
@@ -307,7 +312,7 @@ fn no_cr_subset(ctl: &Control) -> Result<(), Error> {
 /// The solving half of a cumulative control, lent by [`Cumulative::lend_solver`].
 #[derive(Debug)]
 pub struct LentSolver {
-    half: Half,
+    half: Box<Half>,
     config: SolveConfig,
     time_limit: Option<std::time::Duration>,
 }
