@@ -9,6 +9,9 @@
 //!
 //! Exogenous events of the scenario happen in the world concurrently with the agent's
 //! step-k action and are never recorded in the history: the agent must explain them.
+//! When their effects clash with the agent's action, they win and the agent's action
+//! fails ([`World::step`]). An error after the loop started stops the run with the
+//! trace of the steps before ([`Error::Stopped`]).
 //!
 //! Two situations the six scenarios never reach (NOTES.md, "Gaps") make the AIA program
 //! inconsistent: abandoning a goal before any activity exists, and selecting a goal that
@@ -69,6 +72,9 @@ pub enum Outcome {
     Finished,
     /// The loop reached `max_steps` first.
     OutOfSteps,
+    /// The run stopped on an error (the trace of an [`Error::Stopped`]: the steps played
+    /// before it).
+    Stopped,
 }
 
 /// The trace of a whole run.
@@ -128,6 +134,46 @@ pub fn run_with(
         .collect::<Result<_, Error>>()?;
     let mut world = World::new(knowledge, holds)?;
     let mut steps = Vec::new();
+    let mut at = 0;
+    let played = play(
+        scenario,
+        knowledge,
+        &mut *reasoner,
+        &mut world,
+        &mut history,
+        &mut steps,
+        &mut at,
+    );
+    let final_state: Vec<String> = world.state().iter().cloned().collect();
+    let goal_reached = goal.iter().all(|(f, v)| world.state().contains(f) == *v);
+    let trace = |steps, outcome| Trace {
+        name: scenario.name.clone(),
+        steps,
+        outcome,
+        final_state,
+        goal_reached,
+    };
+    match played {
+        Ok(outcome) => Ok(trace(steps, outcome)),
+        Err(error) => Err(Error::Stopped {
+            step: at,
+            trace: Box::new(trace(steps, Outcome::Stopped)),
+            error: Box::new(error),
+        }),
+    }
+}
+
+/// Steps 0 to the end: sets `at` to the step being played, pushes each step played to
+/// `steps`, and returns how the run ended.
+fn play(
+    scenario: &Scenario,
+    knowledge: &Knowledge,
+    reasoner: &mut dyn Reasoner,
+    world: &mut World<'_>,
+    history: &mut History,
+    steps: &mut Vec<TraceStep>,
+    at: &mut u32,
+) -> Result<Outcome, Error> {
     // The scenario's exogenous events of step `k`, printed for the world.
     let events_at = |k: u32, history: &mut History| -> Result<Vec<String>, Error> {
         scenario
@@ -142,18 +188,18 @@ pub fn run_with(
     };
 
     // Step 0: the robot senses, is told, and the controller selects the goal.
-    sense(&world, &mut history, 0)?;
+    sense(world, history, 0)?;
     for t in &scenario.told {
         let (f, v) = domain::fluent_literal(t, history.symbols_mut())?;
         history.observe(f, v, 0);
     }
-    record_reports(scenario, 0, &mut history)?;
+    record_reports(scenario, 0, history)?;
     let select = history
         .symbols_mut()
         .parse("select(my_goal)")
         .expect("a term");
     history.happened(select, true, 0);
-    let events = events_at(0, &mut history)?;
+    let events = events_at(0, history)?;
     let mut actions = vec![history.text(select)];
     actions.extend(events.iter().cloned());
     world.step(&actions)?;
@@ -162,7 +208,7 @@ pub fn run_with(
         actor: Actor::Controller,
         action: history.text(select),
         happened: true,
-        observed: observed_at(&history, 0),
+        observed: observed_at(history, 0),
         diagnosis: Vec::new(),
         beliefs: Vec::new(),
         plan: Vec::new(),
@@ -175,10 +221,11 @@ pub fn run_with(
     let finish = history.symbols_mut().parse("finish").expect("a term");
     let my_goal = history.symbols_mut().parse("my_goal").expect("a term");
     for k in 1..=scenario.max_steps {
-        sense(&world, &mut history, k)?;
-        record_reports(scenario, k, &mut history)?;
-        let events = events_at(k, &mut history)?;
-        let observed = observed_at(&history, k);
+        *at = k;
+        sense(world, history, k)?;
+        record_reports(scenario, k, history)?;
+        let events = events_at(k, history)?;
+        let observed = observed_at(history, k);
         if let Some(r) = scenario.requests.iter().find(|r| r.step == k) {
             let a = domain::action(&r.action, history.symbols_mut())?;
             history.happened(a, true, k);
@@ -200,7 +247,7 @@ pub fn run_with(
             });
             continue;
         }
-        let d = reasoner.decide(knowledge, &mut history, k, scenario.max_len)?;
+        let d = reasoner.decide(knowledge, history, k, scenario.max_len)?;
         let (action, note) = match d.intended {
             Some(a) => (a, None),
             None => (
@@ -239,7 +286,7 @@ pub fn run_with(
         step.happened = t.happened[0];
         step.events = events;
         history.happened(action, step.happened, k);
-        if let Some(name) = started_activity(&history, action) {
+        if let Some(name) = started_activity(history, action) {
             history.activities.push(Activity {
                 name,
                 plan: d.plan.clone(),
@@ -248,15 +295,7 @@ pub fn run_with(
         }
         steps.push(step);
     }
-    let final_state: Vec<String> = world.state().iter().cloned().collect();
-    let goal_reached = goal.iter().all(|(f, v)| world.state().contains(f) == *v);
-    Ok(Trace {
-        name: scenario.name.clone(),
-        steps,
-        outcome,
-        final_state,
-        goal_reached,
-    })
+    Ok(outcome)
 }
 
 /// The reasoner `config` asks for: incremental when it says so and the mind splits into

@@ -2,10 +2,11 @@
 //! a program the engine refused, a world that cannot go on, a lost worker thread.
 //!
 //! Input errors are caught before the loop starts (scenario and domain files are
-//! checked against the domain's signature); the others stop a run that started, and
-//! say at which step. An [`Error::Unsplittable`] mind is not a failure of the run: the
+//! checked against the domain's signature); an error after it started stops the run
+//! ([`Error::Stopped`]), which says at which step and keeps the trace so far. An [`Error::Unsplittable`] mind is not a failure of the run: the
 //! agent reasons one-shot then.
 
+use crate::control_loop::Trace;
 use aspire_base::{Diagnostics, SourceMap};
 use std::fmt;
 
@@ -63,17 +64,44 @@ pub enum Error {
     },
     /// The mind does not split into parts (the agent reasons one-shot then).
     Unsplittable(String),
+    /// A run that started stopped at `step` on `error`; `trace` has the steps played
+    /// before it.
+    Stopped {
+        /// The step being played.
+        step: u32,
+        /// The trace so far (outcome [`crate::Outcome::Stopped`]).
+        trace: Box<Trace>,
+        /// Why it stopped.
+        error: Box<Error>,
+    },
+}
+
+impl Error {
+    /// The trace of the steps played before a run stopped, if it started.
+    pub fn trace(&self) -> Option<&Trace> {
+        match self {
+            Error::Stopped { trace, .. } => Some(trace),
+            _ => None,
+        }
+    }
 }
 
 /// How the simulated world failed.
-#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub enum WorldFailure {
     /// The initial state violates the domain's state constraints.
     InitialState,
     /// The current state has no answer set (sensing or checking executability).
     State,
-    /// The actions of a step lead to no next state.
-    NoNextState,
+    /// The physical actions of a step lead to no next state, even without the agent's
+    /// (the exogenous actions among themselves contradict the domain).
+    NoNextState {
+        /// The agent's physical actions of the step, which fail when the others clash
+        /// with them.
+        agent: Vec<String>,
+        /// The step's exogenous actions that are executable.
+        exogenous: Vec<String>,
+    },
 }
 
 impl fmt::Display for Error {
@@ -115,12 +143,23 @@ impl fmt::Display for Error {
                     "the world's initial state violates the domain's state constraints"
                 }
                 WorldFailure::State => "the world's state is inconsistent",
-                WorldFailure::NoNextState => "the world has no next state for these actions",
+                WorldFailure::NoNextState { agent, exogenous } => {
+                    write!(
+                        f,
+                        "the world has no next state for the exogenous actions {}",
+                        exogenous.join(", ")
+                    )?;
+                    if !agent.is_empty() {
+                        write!(f, ", with the agent's {} or without", agent.join(", "))?;
+                    }
+                    return Ok(());
+                }
             }),
             Error::NotGround { text, message } => {
                 write!(f, "'{text}' is not a ground term: {message}")
             }
             Error::Unsplittable(why) => f.write_str(why),
+            Error::Stopped { step, error, .. } => write!(f, "step {step}: {error}"),
         }
     }
 }

@@ -78,6 +78,7 @@ pub fn text(trace: &Trace, stats: bool) -> String {
     let how = match trace.outcome {
         Outcome::Finished => "finished",
         Outcome::OutOfSteps => "stopped at max_steps",
+        Outcome::Stopped => "stopped by an error",
     };
     let _ = writeln!(
         t,
@@ -139,7 +140,11 @@ pub fn json_lines(trace: &Trace, stats: bool) -> String {
     let summary = json!({
         "summary": {
             "scenario": trace.name,
-            "outcome": match trace.outcome { Outcome::Finished => "finished", Outcome::OutOfSteps => "out of steps" },
+            "outcome": match trace.outcome {
+                Outcome::Finished => "finished",
+                Outcome::OutOfSteps => "out of steps",
+                Outcome::Stopped => "stopped by an error",
+            },
             "actions": trace.agent_actions(),
             "goal_reached": trace.goal_reached,
             "final_state": trace.final_state,

@@ -6,7 +6,9 @@
 //! executability conditions fail in the state (an impossible action does not happen),
 //! and computes the next state with the domain's causal laws, state constraints and
 //! inertia — the same AL translation the agent reasons with, so world and mind agree on
-//! what actions do. Mental actions (`start`, `stop`, `finish`, `select`, `abandon`) are
+//! what actions do. When the step's actions together have no next state, the exogenous
+//! ones win and the agent's physical action fails (docs/al.md, "The world of the
+//! agent's runs"). Mental actions (`start`, `stop`, `finish`, `select`, `abandon`) are
 //! the agent's and its controller's own: they always happen and do not touch the world.
 //!
 //! Sensing evaluates the sensor model (`senses(F,I)`, see [`crate::domain`]) on the true
@@ -123,7 +125,11 @@ impl<'k> World<'k> {
     }
 
     /// Performs one step with the given actions (physical and mental); returns which
-    /// happened and moves the world to the next state.
+    /// happened and moves the world to the next state. An impossible action does not
+    /// happen. When the actions' effects together have no next state, the exogenous
+    /// actions win: the agent's physical action does not happen either (as when
+    /// somebody takes away the book the robot reaches for), and the world moves by the
+    /// others.
     pub fn step(&mut self, actions: &[String]) -> Result<Transition, Error> {
         let k = self.knowledge;
         let physical: Vec<&String> = actions
@@ -145,21 +151,38 @@ impl<'k> World<'k> {
                 .map(|(a, _)| t.to_string(a))
                 .collect()
         };
-        let happened: Vec<bool> = actions
+        let mut happened: Vec<bool> = actions
             .iter()
             .map(|a| {
                 let is_physical = k.agent_actions.contains(a) || k.exogenous_actions.contains(a);
                 !is_physical || !impossible.contains(a)
             })
             .collect();
-        let mut facts = base;
-        for (a, &h) in actions.iter().zip(&happened) {
-            if h && (k.agent_actions.contains(a) || k.exogenous_actions.contains(a)) {
-                let _ = writeln!(facts, "occurs({a},0).");
+        let mut model = self.next_state(&base, actions, &happened)?;
+        if model.is_none()
+            && actions
+                .iter()
+                .zip(&happened)
+                .any(|(a, &h)| h && k.agent_actions.contains(a))
+        {
+            // The actions' effects together contradict the domain (an exogenous move of a
+            // book the robot picks up at the same step: the book would be in two
+            // places). The exogenous actions win: the agent's physical actions fail.
+            for (a, h) in actions.iter().zip(happened.iter_mut()) {
+                if k.agent_actions.contains(a) {
+                    *h = false;
+                }
             }
+            model = self.next_state(&base, actions, &happened)?;
         }
-        let (ctl, model) = self.solve(&facts)?;
-        let model = model.ok_or(Error::World(WorldFailure::NoNextState))?;
+        let Some((ctl, model)) = model else {
+            let (agent, exogenous) = physical
+                .iter()
+                .filter(|a| !impossible.contains(**a))
+                .map(|a| a.to_string())
+                .partition(|a| k.agent_actions.contains(a));
+            return Err(Error::World(WorldFailure::NoNextState { agent, exogenous }));
+        };
         let mut next = BTreeSet::new();
         for &s in &model {
             if let Some(f) = holds_at(&ctl, s, 1)
@@ -170,6 +193,25 @@ impl<'k> World<'k> {
         }
         self.state = next;
         Ok(Transition { happened })
+    }
+
+    /// The world's program over the current state (`base`) with the actions that
+    /// happen, solved: `None` when it has no answer set (no next state).
+    fn next_state(
+        &self,
+        base: &str,
+        actions: &[String],
+        happened: &[bool],
+    ) -> Result<Option<(Control, Vec<Symbol>)>, Error> {
+        let k = self.knowledge;
+        let mut facts = base.to_string();
+        for (a, &h) in actions.iter().zip(happened) {
+            if h && (k.agent_actions.contains(a) || k.exogenous_actions.contains(a)) {
+                let _ = writeln!(facts, "occurs({a},0).");
+            }
+        }
+        let (ctl, model) = self.solve(&facts)?;
+        Ok(model.map(|m| (ctl, m)))
     }
 }
 

@@ -123,16 +123,22 @@ fn run_al(args: &args::Args) -> ExitCode {
 
 /// Reads a scenario file and runs it; the files its domain names are read relative to
 /// the scenario's directory.
-fn run_scenario_file(
-    path: &std::path::Path,
-    config: &aspire_agent::Config,
-) -> Result<aspire_agent::Trace, String> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| format!("{}: the scenario could not be read: {e}\n", path.display()))?;
+fn run_scenario_file(path: &std::path::Path, config: &aspire_agent::Config) -> AgentRun {
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        let message = format!("{}: the scenario could not be read: {e}", path.display());
+        (None, message)
+    })?;
     let dir = path.parent().unwrap_or(std::path::Path::new("."));
     let read = |p: &std::path::Path| std::fs::read_to_string(p);
     aspire_agent::run_text(&path.display().to_string(), &text, dir, &read, config)
-        .map_err(|e| e.to_string())
+        .map_err(agent_error)
+}
+
+/// A run of the agent: its trace, or the trace so far (if it started) and the message.
+type AgentRun = Result<aspire_agent::Trace, (Option<aspire_agent::Trace>, String)>;
+
+fn agent_error(e: aspire_agent::Error) -> (Option<aspire_agent::Trace>, String) {
+    (e.trace().cloned(), e.to_string())
 }
 
 /// `aspire agent run [--json] [--stats] [FILE|DIR]...`: run agent scenarios (the six
@@ -141,10 +147,10 @@ fn run_scenario_file(
 fn run_agent(args: &args::Args) -> ExitCode {
     let stats = args.stats > 0;
     let config = aspire_agent::Config::default();
-    let mut runs: Vec<Result<aspire_agent::Trace, String>> = Vec::new();
+    let mut runs: Vec<AgentRun> = Vec::new();
     if args.files.is_empty() {
         for i in 0..aspire_agent::BUILTIN_SCENARIOS.len() {
-            runs.push(aspire_agent::run_builtin(i, &config).map_err(|e| e.to_string()));
+            runs.push(aspire_agent::run_builtin(i, &config).map_err(agent_error));
         }
     } else {
         for f in &args.files {
@@ -171,20 +177,28 @@ fn run_agent(args: &args::Args) -> ExitCode {
     }
     let mut failed = false;
     let mut out = String::new();
+    let render = |t: &aspire_agent::Trace, out: &mut String| {
+        if args.json {
+            out.push_str(&aspire_agent::trace::json_lines(t, stats));
+        } else {
+            out.push_str(&aspire_agent::trace::text(t, stats));
+            out.push('\n');
+        }
+    };
     for r in runs {
         match r {
-            Ok(t) => {
-                if args.json {
-                    out.push_str(&aspire_agent::trace::json_lines(&t, stats));
-                } else {
-                    out.push_str(&aspire_agent::trace::text(&t, stats));
-                    out.push('\n');
+            Ok(t) => render(&t, &mut out),
+            Err((partial, e)) => {
+                // A run that started stops with the trace of the steps before.
+                if let Some(t) = &partial {
+                    render(t, &mut out);
                 }
-            }
-            Err(e) => {
                 print!("{out}");
                 out.clear();
                 eprint!("{e}");
+                if !e.ends_with('\n') {
+                    eprintln!();
+                }
                 eprintln!("*** ERROR: (aspire): the scenario could not be run");
                 failed = true;
             }
