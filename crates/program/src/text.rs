@@ -27,7 +27,13 @@
 //! ```
 //!
 //! The form is close to clingo's syntax but is not meant to be parsed back (the weight
-//! body and minimize notations are lparse-like, and `#aux(N)` is not a term).
+//! body and minimize notations are lparse-like, and `#aux(N)` is not a term): it is the
+//! form of snapshots and diagnostics. [`to_program`] (in `text/program.rs`) prints a
+//! program clingo reads back with the same answer sets, for `--text`.
+
+mod program;
+
+pub use program::to_program;
 
 use crate::atom::{Atom, AtomLit, WeightedLit};
 use crate::program::{ExternalValue, GroundProgram, HeuristicModifier};
