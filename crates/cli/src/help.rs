@@ -1,55 +1,134 @@
-//! The `--help` text: every option, grouped as clingo groups them.
+//! The `--help` texts, printed from the option tables in clingo's layout.
+//!
+//! `--help[=n]` lists the options aspire supports (the same as clingo's, mapped onto
+//! aspire's settings, or aspire's own) whose help level is below `n`, group by group in
+//! clingo's order; each line is libpotassco's `DefaultFormat`: `--[no-]name`,
+//! `[=<arg>]` for an implicit value, `,-a` for an alias, `=<arg>` or ` <arg>` for a
+//! required one, `|no` for a negatable value, padded to the widest shown option. The
+//! options aspire refuses are not listed; `docs/cli.md` lists every option of clingo
+//! with aspire's support.
 
-/// The `--help` text.
-pub const HELP: &str = "\
-aspire: an answer set programming system (clingo-compatible) and an intentional agent
+use crate::args::{CLINGO, Kind, Spec, Support};
 
+/// The help text of level `level` (1 basic, 2 more, 3 all).
+pub fn text(level: u8) -> String {
+    let shown = |o: &Spec<crate::args::Args>| {
+        matches!(o.support, Support::Same | Support::Mapped | Support::Ours)
+            && !o.help.is_empty()
+            && o.level < level
+            && group_level(o.group) < level
+    };
+    let width = CLINGO
+        .options
+        .iter()
+        .filter(|o| shown(o))
+        .map(|o| column(o).len())
+        .max()
+        .unwrap_or(0);
+    let mut out = format!("aspire version {}\n", env!("CARGO_PKG_VERSION"));
+    out.push_str(USAGE);
+    for (group, _) in crate::args::GROUPS {
+        let options: Vec<_> = CLINGO
+            .options
+            .iter()
+            .filter(|o| o.group == *group && shown(o))
+            .collect();
+        if options.is_empty() {
+            continue;
+        }
+        out.push_str(&format!("\n{group}:\n\n"));
+        for o in options {
+            let mut lines = o.help.lines();
+            let first = lines.next().unwrap_or("");
+            out.push_str(&format!("{:<width$}: {first}\n", column(o)));
+            for l in lines {
+                out.push_str(&format!("      {l}\n"));
+            }
+        }
+    }
+    out.push_str(&format!("\n{}", FOOTER));
+    if level < 3 {
+        out.push_str(&format!(
+            "\nType 'aspire --help={}' for more options.\n",
+            level + 1
+        ));
+    }
+    out
+}
+
+fn group_level(group: &str) -> u8 {
+    crate::args::GROUPS
+        .iter()
+        .find(|(g, _)| *g == group)
+        .map_or(0, |(_, l)| *l)
+}
+
+/// The option column, as libpotassco formats it.
+fn column<T>(o: &Spec<T>) -> String {
+    let neg_flag = o.negatable && o.arg.is_empty();
+    let no = if o.negatable && !o.arg.is_empty() {
+        "|no"
+    } else {
+        ""
+    };
+    let mut s = format!("  --{}{}", if neg_flag { "[no-]" } else { "" }, o.name);
+    let implicit = matches!(o.kind, Kind::Implicit(_) | Kind::Flag);
+    if implicit && !o.arg.is_empty() {
+        s.push_str(&format!("[={}{no}]", o.arg));
+    }
+    if let Some(c) = o.alias {
+        s.push_str(&format!(",-{c}"));
+    }
+    if !implicit {
+        let sep = if o.alias.is_some() { ' ' } else { '=' };
+        s.push_str(&format!("{sep}{}{no}", o.arg));
+    }
+    s
+}
+
+const USAGE: &str = "\
 usage: aspire [number] [options] [files]
-       aspire al FILE.al...                  print the ASP translation of AL files
+       aspire al FILE.al...              print the ASP translation of AL files
        aspire agent run [--json] [--stats] [FILE.toml|DIR]...
-                                             run agent scenarios (default: the six
-                                             robot scenarios of the built-in domain)
+                                         run agent scenarios (default: the six
+                                         robot scenarios of the built-in domain)
+";
 
-Input:
-  files                 .lp programs (clingo's language with CR-rules), .al action
-                        descriptions, or aspif with --mode=clasp; '-' or none: stdin
-  number                the number of models to compute (0 for all), as -n
-  -c, --const <id>=<t>  replace the constant <id> by the term <t>
+const FOOTER: &str = "\
+Files: .lp programs (clingo's language with CR-rules), .al action descriptions, or
+aspif; '-' or none: standard input. A number among the files is the number of models.
 
-Modes:
-  --mode=clingo         ground and solve (default)
-  --mode=gringo         ground only; write aspif, or text with --text
-  --mode=clasp          solve aspif input
-  --mode=parse          parse only and print the canonical program (or the errors)
-  --text                print the ground program as readable text
-
-Solving:
-  -n, --models <n>      compute at most <n> models (0 for all) [1]
-  --enum-mode=<m>       auto|bt|record|brave|cautious [auto]
-  --project[=<m>]       project models onto show|project atoms [auto]
-  --opt-mode=<m>[,<b>...]
-                        opt|optN|enum|ignore, with initial bounds [opt]
-  --opt-strategy=<s>    bb (branch-and-bound) or usc (core-guided)
-  --cr-mode=<m>         CR-rule semantics: card (fewest applications) or subset
-                        (set-inclusion minimal) [card]
-  --seed=<n>            seed of the solver's random choices [0]
-  --restarts=<r>        restart policy, e.g. luby,100 or glucose
-  --heuristic=<h>       decision heuristic, e.g. vsids
-  --time-limit=<s>      stop after <s> seconds (0: no limit)
-  --verify              check every printed model with the independent checker
-
-Output:
-  --outf=<n>            0 text, 1 competition, 2 JSON, 3 none [0]
-  -q, --quiet[=<m>,<c>,<s>]
-                        print {0 all|1 last|2 no} models, costs, calls [0,0,2]
-  -s, --stats[=<n>]     statistics: 1 basic, 2 full (with instances per rule)
-  -V, --verbose[=<n>]   verbosity level [1]
-  -W, --warn=<w>        none|all|[no-]atom-undefined|[no-]file-included|
-                        [no-]operation-undefined|[no-]variable-unbounded|
-                        [no-]global-variable|[no-]other
-  --version             print the version and exit
-  -h, --help            print this help and exit
+Options of clingo that aspire refuses, and how each search option maps onto aspire's
+solver: docs/cli.md.
 
 Exit codes (as clingo): 10 satisfiable, 20 unsatisfiable, 30 satisfiable and all
-models found or the optimum proven, 1 interrupted (added to the others), 65 error.
+models found or the optimum proven, 1 interrupted (added to the others), 65 an error
+in the input, 1 an error in the command line.
+";
+
+/// The help of `aspire agent`.
+pub const AGENT: &str = "\
+usage: aspire agent run [--json] [--stats] [FILE.toml|DIR]...
+
+Runs scenarios of the intentional agent: each scenario file (or every *.toml of a
+directory, in name order) is run step by step; without paths, the six robot scenarios
+of the built-in domain.
+
+Options:
+
+  --json     : print one JSON object per step
+  --stats,-s : print solver statistics per step
+  --help,-h  : print this help and exit
+";
+
+/// The help of `aspire al`.
+pub const AL: &str = "\
+usage: aspire al [options] FILE.al...
+
+Prints the ASP translation of AL files, compiled together as one domain.
+
+Options:
+
+  --warn,-W <warn>: enable/disable warnings (as for solving)
+  --help,-h       : print this help and exit
 ";

@@ -6,10 +6,9 @@
 //! block; one result line and one summary (models summed, `Calls`) end the run.
 
 use crate::args::{self, Args};
-use crate::output::{ModelOut, Printer, Summary};
-use crate::run::{
-    EXIT_ERROR, arm, configure_solver, exit_code, input_error, report, say_interrupted, status,
-};
+use crate::output::{Printer, Shown, Times};
+use crate::run::{EXIT_PIPE, input_error, report};
+use crate::solve::{arm, configure_solver, exit_code, interrupt_of, summary_of};
 use aspire_engine::{Control, Model, Satisfiability, SolveSummary};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -32,6 +31,8 @@ pub(crate) fn run(
     let mut step: i32 = 0;
     let mut limits: Option<(i64, Option<i64>, String)> = None;
     let mut first_model: Option<f64> = None;
+    let mut interrupt = None;
+    let costs_shown = args.opt_mode != args::OptMode::Ignore;
     loop {
         if let Some((imin, imax, istop)) = &limits {
             if imax.is_some_and(|m| step as i64 >= m) {
@@ -98,15 +99,25 @@ pub(crate) fn run(
         if let Err(e) = arm(args, ctl) {
             return input_error(printer, start, &e.to_string());
         }
-        let _ = printer.solving();
+        if printer.solving().is_err() {
+            return ExitCode::from(EXIT_PIPE);
+        }
         let mut io_error = false;
+        let mut number = 0;
         let r = ctl.solve(&[], &mut |ctl, m: &Model| {
             let t = start.elapsed().as_secs_f64();
             first_model.get_or_insert(t);
-            let out = ModelOut {
+            number += 1;
+            let out = Shown {
+                number,
                 symbols: ctl.shown_strings(m),
-                costs: m.costs.clone(),
-                time: t,
+                costs: if costs_shown {
+                    m.costs.clone()
+                } else {
+                    Vec::new()
+                },
+                time: printer.elapsed(),
+                ..Shown::default()
             };
             if printer.model(out).is_err() {
                 io_error = true;
@@ -119,9 +130,12 @@ pub(crate) fn run(
             Err(e) => return input_error(printer, start, &e.to_string()),
         };
         if io_error {
-            return ExitCode::from(EXIT_ERROR);
+            return ExitCode::from(EXIT_PIPE);
         }
-        say_interrupted(&summary);
+        interrupt = interrupt_of(&summary);
+        if printer.end_call().is_err() {
+            return ExitCode::from(EXIT_PIPE);
+        }
         calls += 1;
         total_models += summary.models;
         last = Some(summary);
@@ -130,20 +144,27 @@ pub(crate) fn run(
     let Some(summary) = last else {
         return input_error(printer, start, "the incremental mode solved nothing");
     };
-    let optimizing = !ctl.program().minimizes.is_empty() && args.opt_mode != args::OptMode::Ignore;
-    let st = status(&summary, optimizing, args.opt_mode == args::OptMode::Enum);
-    let _ = printer.result(st);
+    let costs_shown = costs_shown && !ctl.program().minimizes.is_empty();
+    let optimize = costs_shown && args.opt_mode != args::OptMode::Enum;
+    let mut s = summary_of(
+        &summary,
+        costs_shown,
+        optimize,
+        args.opt_mode == args::OptMode::OptN,
+    );
     let time = start.elapsed().as_secs_f64();
-    let s = Summary {
-        models: total_models,
-        exhausted: summary.exhausted,
-        calls,
-        time,
-        solve_time: time,
-        first_model_time: first_model.unwrap_or(0.0),
-        cpu_time: crate::cpu::process_seconds(time),
-        ..Summary::default()
+    s.models = total_models;
+    s.calls = calls;
+    s.interrupt = interrupt;
+    s.times = Times {
+        total: time,
+        solve: time,
+        model: first_model.unwrap_or(0.0),
+        unsat: 0.0,
+        cpu: crate::cpu::process_seconds(time),
     };
-    let _ = printer.summary(st, &s, false);
+    if printer.summary(&s).is_err() {
+        return ExitCode::from(EXIT_PIPE);
+    }
     ExitCode::from(exit_code(&summary))
 }

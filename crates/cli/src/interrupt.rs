@@ -1,10 +1,13 @@
-//! Ctrl-C: stop the running solve call and print what was found, as clingo does.
+//! SIGINT (Ctrl-C), SIGTERM and SIGHUP: stop the running solve call and print what was
+//! found, as clingo does for all three (clasp's `getSignals`).
 //!
-//! The signal handler (installed once, by the `ctrlc` crate: safe signal handling needs
-//! FFI, which our `unsafe_code = deny` lint rightly forbids here) sets a global flag and,
-//! when a solver is running, that solver's interrupt flag. The solve call then returns
-//! with the models found so far and its summary says `interrupted`; the exit code gets
-//! clasp's interrupt bit (1). Grounding is not interruptible: a second Ctrl-C exits.
+//! The signal handler (installed once, by the `ctrlc` crate with its `termination`
+//! feature, which adds SIGTERM and SIGHUP: safe signal handling needs FFI, which our
+//! `unsafe_code = deny` lint rightly forbids here) sets a global flag and, when a solver
+//! is running, that solver's interrupt flag. The solve call then returns with the
+//! models found so far, the summary says `INTERRUPTED : 1` (a JSON document is
+//! completed), and the exit code gets clasp's interrupt bit (1). Grounding is not
+//! interruptible: a second signal exits at once.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
@@ -15,9 +18,9 @@ static CURRENT: Mutex<Option<Arc<AtomicBool>>> = Mutex::new(None);
 /// Installs the handler (once; later calls do nothing).
 pub fn install() {
     let _ = ctrlc::set_handler(|| {
-        // A second Ctrl-C ends the process at once (grounding cannot be interrupted).
+        // A second signal ends the process at once (grounding cannot be interrupted).
         if INTERRUPTED.swap(true, Ordering::SeqCst) {
-            eprintln!("*** Info : (aspire): INTERRUPTED by signal!");
+            crate::eout!("*** Info : (aspire): INTERRUPTED by signal!");
             std::process::exit(1);
         }
         if let Ok(slot) = CURRENT.lock()
@@ -28,7 +31,7 @@ pub fn install() {
     });
 }
 
-/// Registers the interrupt flag of the solver about to run (set at once if Ctrl-C
+/// Registers the interrupt flag of the solver about to run (set at once if a signal
 /// already came).
 pub fn watch(flag: Arc<AtomicBool>) {
     if INTERRUPTED.load(Ordering::SeqCst) {
@@ -39,7 +42,7 @@ pub fn watch(flag: Arc<AtomicBool>) {
     }
 }
 
-/// Whether Ctrl-C was pressed.
+/// Whether a signal came.
 pub fn interrupted() -> bool {
     INTERRUPTED.load(Ordering::SeqCst)
 }

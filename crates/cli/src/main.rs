@@ -1,14 +1,25 @@
 //! The `aspire` binary: clingo-compatible options, output and exit codes.
 //!
 //! `main` parses the arguments ([`args`]), dispatches to a mode, and turns every error
-//! into a message on standard error and exit code 65, as clingo does. No library below
-//! exits the process.
+//! into a message on standard error and clingo's exit code: 1 for the command line, 65
+//! for the input. No library below exits the process. Standard error may be closed:
+//! its writes ([`eout!`]) ignore failures instead of panicking.
 
 /// The allocator of the binary: aspire's grounder and solver allocate many small
 /// objects, and mimalloc measured more than twice as fast as the system allocator on an
 /// agent step (docs/PERFORMANCE.md). Libraries leave the choice to their embedder.
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+
+/// Writes a line to standard error, ignoring a failure (a closed standard error must
+/// not stop, let alone crash, a run).
+#[macro_export]
+macro_rules! eout {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr().lock(), $($arg)*);
+    }};
+}
 
 mod args;
 mod cpu;
@@ -17,39 +28,71 @@ mod incmode;
 mod interrupt;
 mod output;
 mod run;
+mod solve;
 mod verify;
 
 use aspire_base::{Diagnostics, SourceMap, Strings};
 use aspire_engine::Loader;
+use std::io::Write as _;
 use std::process::ExitCode;
+use std::time::Instant;
 
-/// clingo's exit code for errors in the input or the command line.
+/// clingo's exit code for errors in the input.
 const EXIT_ERROR: u8 = 65;
 
+/// clingo's exit code for errors in the command line.
+const EXIT_USAGE: u8 = 1;
+
+/// Writes text to standard error, ignoring a failure.
+pub(crate) fn err_text(text: &str) {
+    let _ = std::io::stderr().lock().write_all(text.as_bytes());
+}
+
+/// Writes text to standard output; `false` if it could not be written.
+fn out_text(text: &str) -> bool {
+    let mut out = std::io::stdout().lock();
+    out.write_all(text.as_bytes())
+        .and_then(|_| out.flush())
+        .is_ok()
+}
+
 fn main() -> ExitCode {
+    let start = Instant::now();
     let argv: Vec<String> = std::env::args().skip(1).collect();
-    let args = match args::parse(argv) {
-        Ok(a) => a,
+    let command = match args::parse(argv) {
+        Ok(c) => c,
         Err(e) => {
-            eprintln!("*** ERROR: (aspire): {e}");
-            eprintln!("*** Info : (aspire): Try '--help' for usage information");
-            return ExitCode::from(EXIT_ERROR);
+            eout!("*** ERROR: (aspire): {e}");
+            eout!("*** Info : (aspire): Try '--help' for usage information");
+            return ExitCode::from(EXIT_USAGE);
         }
     };
     interrupt::install();
-    match args.command {
-        args::Command::Help => {
-            print!("{}", help::HELP);
+    match command {
+        args::Command::Help(level) => {
+            out_text(&help::text(level));
             ExitCode::SUCCESS
         }
         args::Command::Version => {
-            println!("aspire version {}", env!("CARGO_PKG_VERSION"));
+            out_text(&format!(
+                "aspire version {}\nAddress model: {}-bit\n",
+                env!("CARGO_PKG_VERSION"),
+                usize::BITS
+            ));
             ExitCode::SUCCESS
         }
-        args::Command::Run if args.mode == args::Mode::Parse => run_parse(&args),
-        args::Command::Run => run::run(&args),
-        args::Command::Al => run_al(&args),
-        args::Command::AgentRun => run_agent(&args),
+        args::Command::Run(args) if args.mode == args::Mode::Parse => run_parse(&args),
+        args::Command::Run(args) => run::run(&args, start),
+        args::Command::Al(a) if a.help => {
+            out_text(help::AL);
+            ExitCode::SUCCESS
+        }
+        args::Command::Al(a) => run_al(&a),
+        args::Command::AgentHelp => {
+            out_text(help::AGENT);
+            ExitCode::SUCCESS
+        }
+        args::Command::Agent(a) => run_agent(&a),
     }
 }
 
@@ -68,7 +111,7 @@ fn run_parse(args: &args::Args) -> ExitCode {
     }
     run::report(&diags, &sources, &args.warnings);
     if diags.has_errors() {
-        eprintln!("*** ERROR: (aspire): parsing failed");
+        eout!("*** ERROR: (aspire): parsing failed");
         return ExitCode::from(EXIT_ERROR);
     }
     let mut out = String::new();
@@ -80,16 +123,19 @@ fn run_parse(args: &args::Args) -> ExitCode {
     if !out.is_empty() && !out.ends_with('\n') {
         out.push('\n');
     }
-    print!("{out}");
-    ExitCode::SUCCESS
+    if out_text(&out) {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(run::EXIT_PIPE)
+    }
 }
 
 /// `aspire al FILE.al...`: print the ASP translation of AL files (compiled together as
 /// one domain).
-fn run_al(args: &args::Args) -> ExitCode {
+fn run_al(args: &args::AlArgs) -> ExitCode {
     if args.files.is_empty() {
-        eprintln!("*** ERROR: (aspire): usage: aspire al FILE.al...");
-        return ExitCode::from(EXIT_ERROR);
+        eout!("*** ERROR: (aspire): usage: aspire al FILE.al...");
+        return ExitCode::from(EXIT_USAGE);
     }
     let mut sources = SourceMap::new();
     let mut strings = Strings::new();
@@ -98,7 +144,7 @@ fn run_al(args: &args::Args) -> ExitCode {
         match std::fs::read_to_string(f) {
             Ok(text) => files.push(sources.add(f.as_str(), text)),
             Err(_) => {
-                eprintln!("<cmd>: error: file could not be opened:\n  {f}\n");
+                eout!("<cmd>: error: file could not be opened:\n  {f}\n");
                 return ExitCode::from(EXIT_ERROR);
             }
         }
@@ -110,12 +156,15 @@ fn run_al(args: &args::Args) -> ExitCode {
             if !out.ends_with('\n') {
                 out.push('\n');
             }
-            print!("{out}");
-            ExitCode::SUCCESS
+            if out_text(&out) {
+                ExitCode::SUCCESS
+            } else {
+                ExitCode::from(run::EXIT_PIPE)
+            }
         }
         Err(d) => {
             run::report(&d, &sources, &args.warnings);
-            eprintln!("*** ERROR: (aspire): translation failed");
+            eout!("*** ERROR: (aspire): translation failed");
             ExitCode::from(EXIT_ERROR)
         }
     }
@@ -124,15 +173,15 @@ fn run_al(args: &args::Args) -> ExitCode {
 /// `aspire agent run [--json] [--stats] [FILE|DIR]...`: run agent scenarios (the six
 /// built-in robot scenarios when no path is given; a directory means its `*.toml`
 /// files in name order).
-fn run_agent(args: &args::Args) -> ExitCode {
-    let stats = args.stats > 0;
+fn run_agent(args: &args::AgentArgs) -> ExitCode {
+    let stats = args.stats;
     let mut runs: Vec<Result<aspire_agent::Trace, aspire_agent::Error>> = Vec::new();
-    if args.files.is_empty() {
+    if args.paths.is_empty() {
         for i in 0..aspire_agent::BUILTIN_SCENARIOS.len() {
             runs.push(aspire_agent::run_builtin(i));
         }
     } else {
-        for f in &args.files {
+        for f in &args.paths {
             let path = std::path::Path::new(f);
             if path.is_dir() {
                 let mut entries: Vec<_> = match std::fs::read_dir(path) {
@@ -141,7 +190,7 @@ fn run_agent(args: &args::Args) -> ExitCode {
                         .filter(|p| p.extension().is_some_and(|x| x == "toml"))
                         .collect(),
                     Err(e) => {
-                        eprintln!("*** ERROR: (aspire): {f}: {e}");
+                        eout!("*** ERROR: (aspire): {f}: {e}");
                         return ExitCode::from(EXIT_ERROR);
                     }
                 };
@@ -167,15 +216,15 @@ fn run_agent(args: &args::Args) -> ExitCode {
                 }
             }
             Err(e) => {
-                print!("{out}");
+                out_text(&out);
                 out.clear();
-                eprint!("{e}");
-                eprintln!("*** ERROR: (aspire): the scenario could not be run");
+                err_text(&e.to_string());
+                eout!("*** ERROR: (aspire): the scenario could not be run");
                 failed = true;
             }
         }
     }
-    print!("{out}");
+    out_text(&out);
     if failed {
         ExitCode::from(EXIT_ERROR)
     } else {

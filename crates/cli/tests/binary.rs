@@ -14,8 +14,8 @@ use common::run;
 fn two_answer_sets_all_found_exit_30() {
     let (code, out, _) = run(&["0"], "a :- not b. b :- not a.");
     assert_eq!(code, 30, "{out}");
-    assert!(out.contains("Answer: 1\n"), "{out}");
-    assert!(out.contains("Answer: 2\n"), "{out}");
+    assert!(out.contains("Answer: 1 (Time: "), "{out}");
+    assert!(out.contains("Answer: 2 (Time: "), "{out}");
     assert!(out.contains("\nSATISFIABLE\n"), "{out}");
     assert!(!out.contains("Answer: 3"), "{out}");
 }
@@ -38,7 +38,7 @@ fn unsatisfiable_exit_20() {
 fn optimum_found_exit_30() {
     let (code, out, _) = run(&[], "{a;b}. :- not a, not b. #minimize{1,a:a; 2,b:b}.");
     assert_eq!(code, 30, "{out}");
-    assert!(out.contains("Answer: 1\na\nOptimization: 1\n"), "{out}");
+    assert!(out.contains("s)\na\nOptimization: 1\n"), "{out}");
     assert!(out.contains("OPTIMUM FOUND"), "{out}");
 }
 

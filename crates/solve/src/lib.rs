@@ -41,6 +41,7 @@ mod translate;
 mod unfounded;
 
 pub use aspire_cdcl::Config as CdclConfig;
+pub use aspire_cdcl::RestartPolicy;
 pub use config::{EnumMode, OptMode, OptStrategy, Projection, SolveConfig};
 pub use model::{Model, ModelKind, Satisfiability, SolveSummary};
 pub use solver::{SolveError, SolveStats, Solver};
