@@ -1,0 +1,3 @@
+% A heuristic directive (the domain heuristic is not yet implemented).
+{ a }.
+#heuristic a. [1, true]

@@ -1,0 +1,3 @@
+% b is used but never defined.
+a :- b.
+c.

@@ -1,0 +1,2 @@
+% An unsatisfiable program.
+a. :- a.
