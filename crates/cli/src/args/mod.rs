@@ -86,7 +86,8 @@ pub enum OptStrategy {
 /// `--enum-mode`, as far as it changes what is computed.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum EnumMode {
-    /// Answer sets (`auto`, `bt`, `record`: aspire's enumeration either way).
+    /// Answer sets (`auto`, `bt`, `record`: aspire enumerates by backtracking, clasp's
+    /// `bt`, either way).
     Models,
     /// Brave consequences (union of models).
     Brave,

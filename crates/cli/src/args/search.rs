@@ -13,7 +13,7 @@
 //! | `--sign-fix`                  | no phase saving, no occurrence sign                |
 //! | `--save-progress=n`           | phase saving on backjumps of at least n levels     |
 //! | `--rand-freq=p`               | `random_decision_freq` = p                         |
-//! | `--deletion=algo,n,lbd`       | delete n% of the unused local-tier lemmas          |
+//! | `--deletion=algo,n[,lbd]`     | delete n% of the unused local-tier lemmas          |
 //! | `--deletion=no`               | delete no lemma                                    |
 //! | `--del-glue=n`                | lemmas of glue ≤ n are kept forever (`tier1_glue`) |
 //! | `--del-cfl=+,n,m`             | reductions after n + m·i conflicts                 |
@@ -474,10 +474,9 @@ pub(crate) fn deletion(s: &mut Search, v: &str) -> Result<(), Bad> {
     if !(1..=100).contains(&n) {
         return Err(Bad::Invalid);
     }
-    if score != Some(1) {
-        return Err(refused(
-            "lemmas are scored by LBD (glue, then length): give the score as lbd",
-        ));
+    // Without a score, aspire's own (LBD) is used; clasp's activity scores are not.
+    if score.is_some_and(|s| s != 1) {
+        return Err(refused("lemmas are scored by LBD (glue, then length)"));
     }
     s.deletion = Some(Deletion::Fraction(n as f64 / 100.0));
     Ok(())

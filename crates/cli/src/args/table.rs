@@ -218,7 +218,7 @@ pub(crate) const CLINGO: Table<Args> = Table {
                 "<arg>",
                 "Configure enumeration algorithm [auto]\n\
                 <arg>: {bt|record|brave|cautious|auto}\n  \
-                bt|record|auto: aspire's enumeration (solution nogoods)\n  \
+                bt|record|auto: backtrack decision literals from solutions\n  \
                 brave   : Compute brave consequences (union of models)\n  \
                 cautious: Compute cautious consequences (intersection of models)",
             ),
@@ -463,7 +463,7 @@ pub(crate) const CLINGO: Table<Args> = Table {
             LOOKBACK,
             "<arg>",
             "Configure deletion algorithm [basic,50,lbd]\n\
-                <arg>: <algo>[,<n {1..100}>],lbd\n  \
+                <arg>: <algo>[,<n {1..100}>][,lbd]\n  \
                 <algo>: {basic|sort|ipSort|ipHeap}: aspire's (sort by LBD)\n  \
                 <n>   : Delete at most <n>% of nogoods on reduction\n\
                 no    : Disable nogood deletion",

@@ -203,6 +203,18 @@ fn subcommands_have_their_own_options() {
 }
 
 #[test]
+fn the_option_page_lists_every_option() {
+    let page = include_str!("../../../../docs/cli.md");
+    for o in CLINGO.options {
+        assert!(
+            page.contains(&format!("--{}", o.name)) || page.contains(&format!("--[no-]{}", o.name)),
+            "docs/cli.md does not list --{}",
+            o.name
+        );
+    }
+}
+
+#[test]
 fn every_option_of_clingo_is_in_the_table() {
     // clingo 5.8.3's options, as its ambiguous-prefix errors list them.
     const CLINGO_OPTIONS: &str = "acyc-prop backprop berk-huang block-restarts compute configuration const \
