@@ -3,7 +3,7 @@
 
 use super::value::{Tokens, int_prefix, is_off};
 use super::{AgentArgs, AlArgs, Args, Bad, CrMode, EnumMode, Mode, OptMode, Outf, ProjectMode};
-use super::{Warnings, search};
+use super::{Warnings, clasp};
 
 /// A whole value read by `f`, or invalid.
 fn whole<T>(v: &str, f: impl FnOnce(&mut Tokens<'_>) -> Option<T>) -> Result<T, Bad> {
@@ -60,7 +60,7 @@ pub(crate) fn mode(a: &mut Args, v: &str) -> Result<(), Bad> {
 }
 
 pub(crate) fn text(a: &mut Args, v: &str) -> Result<(), Bad> {
-    a.text = search::flag(v)?;
+    a.text = clasp::flag(v)?;
     Ok(())
 }
 
@@ -151,7 +151,7 @@ pub(crate) fn help(a: &mut Args, v: &str) -> Result<(), Bad> {
 }
 
 pub(crate) fn version(a: &mut Args, v: &str) -> Result<(), Bad> {
-    a.version = search::flag(v)?;
+    a.version = clasp::flag(v)?;
     Ok(())
 }
 
@@ -245,12 +245,12 @@ pub(crate) fn out_ifs(a: &mut Args, v: &str) -> Result<(), Bad> {
 }
 
 pub(crate) fn out_hide_aux(a: &mut Args, v: &str) -> Result<(), Bad> {
-    a.hide_aux = search::flag(v)?;
+    a.hide_aux = clasp::flag(v)?;
     Ok(())
 }
 
 pub(crate) fn verify(a: &mut Args, v: &str) -> Result<(), Bad> {
-    a.verify = search::flag(v)?;
+    a.verify = clasp::flag(v)?;
     Ok(())
 }
 
@@ -278,7 +278,7 @@ pub(crate) fn al_warn(a: &mut AlArgs, v: &str) -> Result<(), Bad> {
 }
 
 pub(crate) fn al_help(a: &mut AlArgs, v: &str) -> Result<(), Bad> {
-    a.help = search::flag(v)?;
+    a.help = clasp::flag(v)?;
     Ok(())
 }
 
@@ -288,16 +288,16 @@ pub(crate) fn agent_path(a: &mut AgentArgs, v: &str) -> Result<(), Bad> {
 }
 
 pub(crate) fn agent_json(a: &mut AgentArgs, v: &str) -> Result<(), Bad> {
-    a.json = search::flag(v)?;
+    a.json = clasp::flag(v)?;
     Ok(())
 }
 
 pub(crate) fn agent_stats(a: &mut AgentArgs, v: &str) -> Result<(), Bad> {
-    a.stats = search::flag(v)?;
+    a.stats = clasp::flag(v)?;
     Ok(())
 }
 
 pub(crate) fn agent_help(a: &mut AgentArgs, v: &str) -> Result<(), Bad> {
-    a.help = search::flag(v)?;
+    a.help = clasp::flag(v)?;
     Ok(())
 }

@@ -20,6 +20,7 @@
 //! returns a [`Command`] or an [`ArgError`], and `main` decides.
 
 mod basic;
+mod clasp;
 mod parse;
 mod search;
 mod table;

@@ -7,7 +7,7 @@
 
 use super::basic::{self as b, off_only, refuse};
 use super::parse::{Kind, Spec, Support, Table};
-use super::{AgentArgs, AlArgs, Args, Bad, search as s};
+use super::{AgentArgs, AlArgs, Args, Bad, clasp as s};
 
 use Kind::{Flag, Implicit, Required};
 use Support::{Mapped, OffOnly, Ours, Refused};
