@@ -172,7 +172,12 @@ pub(crate) fn solve_and_print(
             p.number = 0;
         }
         p.number += 1;
-        let mut symbols = ctl.shown_strings(m);
+        let needed = m.kind != ModelKind::AnswerSet || printer.wants_values();
+        let mut symbols = if needed {
+            ctl.shown_strings(m)
+        } else {
+            Vec::new()
+        };
         if args.hide_aux {
             symbols.retain(|s| !s.starts_with('_'));
         }

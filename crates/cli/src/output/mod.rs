@@ -275,6 +275,12 @@ impl Printer {
         Ok(())
     }
 
+    /// Whether the atoms of models are printed at all (not under `--quiet=2` or
+    /// `--outf=3`), so that the caller can skip rendering them.
+    pub fn wants_values(&self) -> bool {
+        self.format != Format::None && self.quiet.models < 2
+    }
+
     /// A model (clasp's `onModel`).
     pub fn model(&mut self, m: Shown) -> io::Result<()> {
         if self.format == Format::None {
