@@ -278,6 +278,7 @@ impl AlParser<'_> {
         let mut actions = vec![self.p.term()?];
         while self.p.eat(TokenKind::Comma).is_some() {
             actions.push(self.p.term()?);
+            self.p.check_length(actions.len())?;
         }
         let body = self.opt_body()?;
         self.p.expect_with(TokenKind::Dot, ". or if")?;
@@ -324,6 +325,7 @@ impl AlParser<'_> {
         if self.eat_word("if") {
             loop {
                 body.push(self.condition()?);
+                self.p.check_length(body.len())?;
                 if self.p.eat(TokenKind::Comma).is_none() {
                     break;
                 }

@@ -31,7 +31,7 @@ pub mod spans;
 pub mod token;
 
 pub use lexer::{Lexer, LexerConfig};
-pub use parser::{PResult, Parser, Reported};
+pub use parser::{MAX_DEPTH, MAX_LITERALS, PResult, Parser, Reported};
 
 use aspire_base::{Diagnostics, FileId, SourceMap, Strings};
 

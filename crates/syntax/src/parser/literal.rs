@@ -233,6 +233,7 @@ impl<'a> Parser<'a> {
         }
         loop {
             out.push(self.literal()?);
+            self.check_length(out.len())?;
             if self.eat(TokenKind::Comma).is_none() {
                 return Ok(out);
             }
@@ -403,6 +404,7 @@ impl<'a> Parser<'a> {
             let element = self.body_literal()?;
             let conditional = matches!(element, BodyLiteral::Conditional(_));
             out.push(element);
+            self.check_length(out.len())?;
             match self.kind() {
                 TokenKind::Comma if !conditional => {
                     self.bump();

@@ -20,6 +20,20 @@
 //! `<VARIABLE>`, `<NUMBER>`, `<STRING>`, `EOF`, or the token text), sometimes with
 //! clingo's `, expecting …` tail. clingo's bison parser stays silent for three tokens
 //! after an error; we report every bad statement instead.
+//!
+//! # Depth
+//! Every later stage (rewriting, grounding, printing, dropping the tree) walks a term
+//! recursively, so the parser bounds how deep a term may be: [`MAX_DEPTH`] levels of
+//! brackets, unary operators and binary operators together (a chain `1+1+…+1` is a
+//! left-deep tree, one level per `+`). A deeper term is the located error `term nested
+//! more than 100000 levels deep`, not a stack overflow. clingo itself reads terms a few
+//! ten thousand levels deep and crashes beyond; the limit is above that, and the
+//! `aspire` binary runs on a thread whose stack holds every stage at this depth.
+//!
+//! For the same reason a body or a condition has at most [`MAX_LITERALS`] literals:
+//! the grounder's join takes one level of recursion per body literal (and a condition
+//! evaluated inside a body adds its own). clingo reads longer bodies, but grounds one of
+//! 20,000 literals in a minute and its time grows with the square of the length.
 
 mod head;
 mod literal;
@@ -38,6 +52,12 @@ pub struct Reported;
 /// The result of a grammar function.
 pub type PResult<T> = Result<T, Reported>;
 
+/// How deeply terms may nest (see the module documentation).
+pub const MAX_DEPTH: u32 = 100_000;
+
+/// How many literals one body or condition may have (see the module documentation).
+pub const MAX_LITERALS: usize = 100_000;
+
 /// A parser over one source text.
 pub struct Parser<'a> {
     lexer: Lexer<'a>,
@@ -53,6 +73,8 @@ pub struct Parser<'a> {
     pub(crate) next_cr: usize,
     /// The span of the last consumed token (for node spans).
     last: Span,
+    /// The nesting depth of the term being parsed (at most [`MAX_DEPTH`]).
+    pub(crate) depth: u32,
     diagnostics: Diagnostics,
 }
 
@@ -82,6 +104,7 @@ impl<'a> Parser<'a> {
             buffers: Vec::new(),
             next_cr: 0,
             last: Span::new(file, 0, 0),
+            depth: 0,
             diagnostics: Diagnostics::new(),
         }
     }
@@ -244,6 +267,43 @@ impl<'a> Parser<'a> {
     pub fn error_at(&mut self, span: Span, message: impl Into<String>) -> Reported {
         self.diagnostics.push(Diagnostic::error(span, message));
         Reported
+    }
+
+    /// Goes `levels` levels deeper into a term, or reports that the term nests more than
+    /// [`MAX_DEPTH`] levels at the token just consumed, the bracket or operator that
+    /// opens the level (and stays at the old depth).
+    #[inline]
+    pub(crate) fn deeper(&mut self, levels: u32) -> PResult<()> {
+        match self.depth.checked_add(levels) {
+            Some(d) if d <= MAX_DEPTH => {
+                self.depth = d;
+                Ok(())
+            }
+            _ => Err(self.too_deep()),
+        }
+    }
+
+    #[cold]
+    fn too_deep(&mut self) -> Reported {
+        let span = self.last;
+        self.error_at(
+            span,
+            format!("term nested more than {MAX_DEPTH} levels deep"),
+        )
+    }
+
+    /// Reports a body or condition that has grown to `len` literals, more than
+    /// [`MAX_LITERALS`], at the last token of the literal that went over.
+    #[inline]
+    pub fn check_length(&mut self, len: usize) -> PResult<()> {
+        if len <= MAX_LITERALS {
+            return Ok(());
+        }
+        let span = self.last;
+        Err(self.error_at(
+            span,
+            format!("more than {MAX_LITERALS} literals in one body or condition"),
+        ))
     }
 
     /// Error recovery: skips tokens up to and including the next `.` (or to the end).

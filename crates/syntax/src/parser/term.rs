@@ -87,13 +87,23 @@ impl<'a> Parser<'a> {
         self.binary_loop(left, min)
     }
 
+    /// Each operator makes the tree one level deeper (a left-associative chain is a
+    /// left-deep tree), so the depth grows per operator and is restored at the end.
     #[inline(never)]
-    fn binary_loop(&mut self, mut left: Term, min: u8) -> PResult<Term> {
+    fn binary_loop(&mut self, left: Term, min: u8) -> PResult<Term> {
+        let depth = self.depth;
+        let term = self.binary_chain(left, min);
+        self.depth = depth;
+        term
+    }
+
+    fn binary_chain(&mut self, mut left: Term, min: u8) -> PResult<Term> {
         while let Some((prec, op)) = binary_op(self.kind()) {
             if prec < min {
                 break;
             }
             self.bump();
+            self.deeper(1)?;
             // Right-associative `**` parses its right side at the same level.
             let next = if op == Some(BinOp::Pow) {
                 prec
@@ -183,7 +193,10 @@ impl<'a> Parser<'a> {
                 kind: TermKind::Int(n.int().wrapping_neg()),
             });
         }
-        let inner = self.unary()?;
+        self.deeper(1)?;
+        let inner = self.unary();
+        self.depth -= 1;
+        let inner = inner?;
         Ok(Term {
             span: start.to(inner.span),
             kind: TermKind::Unary(op, Box::new(inner)),
@@ -290,12 +303,20 @@ impl<'a> Parser<'a> {
         })
     }
 
-    /// Argument lists separated by `;`, up to and including `close`.
+    /// Argument lists separated by `;`, up to and including `close`, one level deeper.
+    fn args(&mut self, close: TokenKind, tuple: bool) -> PResult<ArgLists> {
+        self.deeper(1)?;
+        let lists = self.args_at_depth(close, tuple);
+        self.depth -= 1;
+        lists
+    }
+
+    /// [`Parser::args`] at the current depth.
     ///
     /// The terms of an alternative are collected in a buffer from the parser's pool
     /// (one per nesting level in use, reused across calls) and then moved into a vector
     /// of exactly their number, so no vector of the tree is ever regrown or oversized.
-    fn args(&mut self, close: TokenKind, tuple: bool) -> PResult<ArgLists> {
+    fn args_at_depth(&mut self, close: TokenKind, tuple: bool) -> PResult<ArgLists> {
         // clingo's tails: `) or ;` in argument lists, `)` in parentheses.
         let expecting = match (close, tuple) {
             (TokenKind::RParen, false) => Some(") or ;"),
