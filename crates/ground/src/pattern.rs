@@ -117,33 +117,63 @@ pub fn compile(term: &Term, bound: &mut VarSet) -> Option<Pat> {
 }
 
 fn compile_in(term: &Term, bound: &mut VarSet) -> Option<Pat> {
-    if bound.covers(term) {
-        return Some(Pat::Eq(term.clone()));
-    }
-    match term {
+    Some(match compile_part(term, bound)? {
+        Part::Covered => Pat::Eq(term.clone()),
+        Part::Pat(p) => p,
+    })
+}
+
+/// What [`compile_part`] made of a subterm. A subterm whose variables were all bound
+/// before it is compared with its value; saying so bottom-up, and cloning the term
+/// into [`Pat::Eq`] only at the top of a covered subterm, keeps compiling linear in the
+/// size of the term (asking [`VarSet::covers`] at every level would be quadratic in
+/// its depth, and terms nest up to `aspire_syntax::MAX_DEPTH` levels).
+enum Part {
+    Covered,
+    Pat(Pat),
+}
+
+fn compile_part(term: &Term, bound: &mut VarSet) -> Option<Part> {
+    Some(match term {
+        Term::Var(v) if bound.contains(*v) => Part::Covered,
         Term::Var(v) => {
             bound.insert(*v);
-            Some(Pat::Bind(*v))
+            Part::Pat(Pat::Bind(*v))
         }
         Term::Fun(name, args, neg) => {
-            let mut pats = Vec::with_capacity(args.len());
+            let mut parts = Vec::with_capacity(args.len());
             for a in args.iter() {
-                pats.push(compile_in(a, bound)?);
+                parts.push(compile_part(a, bound)?);
             }
-            Some(Pat::Fun(*name, pats.into(), *neg))
+            if parts.iter().all(|p| matches!(p, Part::Covered)) {
+                return Some(Part::Covered);
+            }
+            let pats = parts
+                .into_iter()
+                .zip(args.iter())
+                .map(|(p, a)| match p {
+                    Part::Covered => Pat::Eq(a.clone()),
+                    Part::Pat(p) => p,
+                })
+                .collect();
+            Part::Pat(Pat::Fun(*name, pats, *neg))
         }
         Term::Unary(UnOp::Neg, inner, _) if !matches!(**inner, Term::Binary(..)) => {
-            Some(Pat::Neg(Box::new(compile_in(inner, bound)?)))
+            match compile_part(inner, bound)? {
+                Part::Covered => Part::Covered,
+                Part::Pat(p) => Part::Pat(Pat::Neg(Box::new(p))),
+            }
         }
+        _ if bound.covers(term) => Part::Covered,
         _ => {
             let (var, mul, add) = linear(term)?;
             if mul == 0 || bound.contains(var) {
                 return None;
             }
             bound.insert(var);
-            Some(Pat::Linear { var, mul, add })
+            Part::Pat(Pat::Linear { var, mul, add })
         }
-    }
+    })
 }
 
 /// `term` as `mul * var + add` over integer constants, if it has that form with exactly

@@ -21,6 +21,7 @@
 //! them wraps, as in clingo.
 
 use aspire_base::{Idx, Interner, StrId, Strings, newtype_index};
+use smallvec::SmallVec;
 use std::cmp::Ordering;
 use std::fmt;
 
@@ -333,15 +334,45 @@ impl SymbolTable {
     }
 
     /// clingo's total order on symbols (see the module doc).
+    ///
+    /// A recursive rule can build symbols nested as deep as it likes, so arguments are
+    /// compared with an explicit stack (the argument pairs still to compare, one entry
+    /// per level of nesting), never with the call stack.
     pub fn compare(&self, a: Symbol, b: Symbol) -> Ordering {
+        let mut pending: SmallVec<[(&[Symbol], &[Symbol]); 8]> = SmallVec::new();
+        let (mut a, mut b) = (a, b);
+        loop {
+            match self.compare_outer(a, b) {
+                Outer::Decided(Ordering::Equal) => {}
+                Outer::Decided(o) => return o,
+                Outer::Args(xs, ys) => pending.push((xs, ys)),
+            }
+            // The next pair: the first argument pair left at the innermost level.
+            loop {
+                let Some((xs, ys)) = pending.last_mut() else {
+                    return Ordering::Equal;
+                };
+                if let (Some((&x, xr)), Some((&y, yr))) = (xs.split_first(), ys.split_first()) {
+                    (*xs, *ys) = (xr, yr);
+                    (a, b) = (x, y);
+                    break;
+                }
+                pending.pop();
+            }
+        }
+    }
+
+    /// The order of `a` and `b` as far as it is decided without their arguments, or the
+    /// arguments to compare next (functions of one sign, arity and name).
+    fn compare_outer(&self, a: Symbol, b: Symbol) -> Outer<'_> {
         if a == b {
-            return Ordering::Equal;
+            return Outer::Decided(Ordering::Equal);
         }
         let (ca, cb) = (a.class(), b.class());
         if ca != cb {
-            return ca.cmp(&cb);
+            return Outer::Decided(ca.cmp(&cb));
         }
-        match (self.get(a), self.get(b)) {
+        Outer::Decided(match (self.get(a), self.get(b)) {
             (SymbolRef::Int(x), SymbolRef::Int(y)) => x.cmp(&y),
             (SymbolRef::Str(x), SymbolRef::Str(y)) => self.str(x).cmp(self.str(y)),
             (
@@ -351,21 +382,16 @@ impl SymbolTable {
                 SymbolRef::Fun {
                     name: nb, args: ab, ..
                 },
-            ) => aa
+            ) => match aa
                 .len()
                 .cmp(&ab.len())
                 .then_with(|| self.str(na).cmp(self.str(nb)))
-                .then_with(|| {
-                    for (&x, &y) in aa.iter().zip(ab.iter()) {
-                        let c = self.compare(x, y);
-                        if c != Ordering::Equal {
-                            return c;
-                        }
-                    }
-                    Ordering::Equal
-                }),
+            {
+                Ordering::Equal => return Outer::Args(aa, ab),
+                o => o,
+            },
             _ => Ordering::Equal,
-        }
+        })
     }
 
     /// A `Display` adapter printing `s` as clingo does.
@@ -399,38 +425,66 @@ impl fmt::Display for DisplaySymbol<'_> {
     }
 }
 
+/// See [`SymbolTable::compare`].
+enum Outer<'a> {
+    Decided(Ordering),
+    Args(&'a [Symbol], &'a [Symbol]),
+}
+
+/// What is left to print of a symbol: a symbol, or punctuation.
+enum Piece {
+    Symbol(Symbol),
+    Text(&'static str),
+}
+
+/// Prints `s`. The pieces still to print are kept on an explicit stack (last piece
+/// first), so a symbol nested arbitrarily deep needs no call stack.
 fn write_symbol(f: &mut fmt::Formatter<'_>, t: &SymbolTable, s: Symbol) -> fmt::Result {
-    match t.get(s) {
-        SymbolRef::Inf => f.write_str("#inf"),
-        SymbolRef::Sup => f.write_str("#sup"),
-        SymbolRef::Int(n) => write!(f, "{n}"),
-        SymbolRef::Str(id) => write_quoted(f, t.str(id)),
-        SymbolRef::Fun {
-            name,
-            args,
-            negative,
-        } => {
-            if negative {
-                f.write_str("-")?;
+    let mut todo: SmallVec<[Piece; 16]> = SmallVec::new();
+    todo.push(Piece::Symbol(s));
+    while let Some(piece) = todo.pop() {
+        let s = match piece {
+            Piece::Text(text) => {
+                f.write_str(text)?;
+                continue;
             }
-            let name = t.str(name);
-            f.write_str(name)?;
-            if args.is_empty() && !name.is_empty() {
-                return Ok(());
-            }
-            f.write_str("(")?;
-            for (i, &a) in args.iter().enumerate() {
-                if i > 0 {
-                    f.write_str(",")?;
+            Piece::Symbol(s) => s,
+        };
+        match t.get(s) {
+            SymbolRef::Inf => f.write_str("#inf")?,
+            SymbolRef::Sup => f.write_str("#sup")?,
+            SymbolRef::Int(n) => write!(f, "{n}")?,
+            SymbolRef::Str(id) => write_quoted(f, t.str(id))?,
+            SymbolRef::Fun {
+                name,
+                args,
+                negative,
+            } => {
+                if negative {
+                    f.write_str("-")?;
                 }
-                write_symbol(f, t, a)?;
+                let name = t.str(name);
+                f.write_str(name)?;
+                if args.is_empty() && !name.is_empty() {
+                    continue;
+                }
+                f.write_str("(")?;
+                // Pushed in reverse: `)`, the one-tuple's `,`, then the arguments from
+                // the last to the first with a `,` before each but the first.
+                todo.push(Piece::Text(")"));
+                if name.is_empty() && args.len() == 1 {
+                    todo.push(Piece::Text(","));
+                }
+                for (i, &a) in args.iter().enumerate().rev() {
+                    todo.push(Piece::Symbol(a));
+                    if i > 0 {
+                        todo.push(Piece::Text(","));
+                    }
+                }
             }
-            if name.is_empty() && args.len() == 1 {
-                f.write_str(",")?;
-            }
-            f.write_str(")")
         }
     }
+    Ok(())
 }
 
 /// Writes `s` as a clingo string literal: quoted, with `\\`, `\"` and `\n` escaped.
@@ -555,5 +609,29 @@ mod tests {
                 .join(" < ")
         };
         assert_eq!(show(&sorted), show(&expected));
+    }
+
+    /// A symbol 200,000 levels deep (a recursive rule can build one) is compared and
+    /// printed on a test thread's small stack: neither walk uses the call stack.
+    #[test]
+    fn deep_symbols_need_no_call_stack() {
+        let mut t = SymbolTable::new();
+        let n = 200_000;
+        let (mut x, mut y) = (t.constant_str("a", false), t.constant_str("b", false));
+        for _ in 0..n {
+            x = t.function_str("f", &[x, Symbol::int(1)], false);
+            y = t.function_str("f", &[y, Symbol::int(1)], false);
+        }
+        assert_eq!(t.compare(x, y), Ordering::Less);
+        assert_eq!(t.compare(y, x), Ordering::Greater);
+        assert_eq!(t.compare(x, x), Ordering::Equal);
+        let text = t.to_string(x);
+        assert_eq!(text.len(), 2 * n + 1 + 3 * n);
+        assert!(text.starts_with("f(f(f("));
+        assert_eq!(&text[2 * n - 2..2 * n + 6], "f(a,1),1");
+        assert!(text.ends_with(",1),1)"));
+        let one = Symbol::int(1);
+        let tuple = t.tuple(&[one]);
+        assert_eq!(t.to_string(tuple), "(1,)");
     }
 }
