@@ -156,36 +156,60 @@ fn render_one(
     }
 }
 
+/// The longest source line a snippet shows whole. Of a longer line (a fact file written
+/// on one 100 MB line) the snippet shows this many bytes around the span, with `…`
+/// where the line is cut.
+const SNIPPET_WIDTH: usize = 160;
+
 fn write_snippet(out: &mut String, sources: &SourceMap, span: Span) {
     let file = sources.file(span.file);
     let (line, col) = file.line_col(span.start);
     let (end_line, end_col) = file.line_col(span.end.max(span.start));
     let text = file.line_text(line);
+    let at = (col.saturating_sub(1) as usize).min(text.len());
+    let (from, to) = if text.len() <= SNIPPET_WIDTH {
+        (0, text.len())
+    } else {
+        let mut from = at.saturating_sub(SNIPPET_WIDTH / 4);
+        while !text.is_char_boundary(from) {
+            from -= 1;
+        }
+        let mut to = (from + SNIPPET_WIDTH).min(text.len());
+        while !text.is_char_boundary(to) {
+            to -= 1;
+        }
+        (from, to)
+    };
+    let shown = &text[from..to];
+    let lead = if from > 0 { "…" } else { "" };
+    let trail = if to < text.len() { "…" } else { "" };
     // Tabs are kept so that the caret lines up under the same character.
     let width = line.to_string().len();
-    let _ = writeln!(out, "  {line:>width$} | {text}");
-    let pad: String = text
-        .bytes()
-        .take(col.saturating_sub(1) as usize)
-        .map(|b| if b == b'\t' { '\t' } else { ' ' })
-        .collect();
+    let _ = writeln!(out, "  {line:>width$} | {lead}{shown}{trail}");
+    // One pad character per character before the span (per byte if the span starts
+    // inside a character).
+    let before = &text.as_bytes()[from..at.max(from)];
+    let pad: String = match std::str::from_utf8(before) {
+        Ok(chars) => lead.chars().chain(chars.chars()).map(pad_char).collect(),
+        Err(_) => lead
+            .chars()
+            .chain(before.iter().map(|&b| b as char))
+            .map(pad_char)
+            .collect(),
+    };
     let len = if end_line == line {
-        end_col.saturating_sub(col).max(1)
+        end_col.saturating_sub(col).max(1) as usize
     } else {
         1
     };
-    let len = len.min(
-        (text.len() as u32 + 1)
-            .saturating_sub(col.saturating_sub(1))
-            .max(1),
-    );
-    let _ = writeln!(
-        out,
-        "  {:>width$} | {}{}",
-        "",
-        pad,
-        "^".repeat(len as usize)
-    );
+    let len = len.min((shown.len() + 1).saturating_sub(at - from).max(1));
+    let _ = writeln!(out, "  {:>width$} | {}{}", "", pad, "^".repeat(len));
+}
+
+/// The character under which a snippet's caret line has `c`: a tab for a tab (so that
+/// the caret lines up), a space for anything else.
+fn pad_char(c: char) -> char {
+    if c == '\t' { '\t' } else { ' ' }
 }
 
 /// A sink of diagnostics, kept in the order they were reported.
@@ -291,6 +315,27 @@ mod tests {
         assert_eq!(
             d.render_plain(&map),
             "u.lp:1:1-11: error: unsafe variables in:\n  p(X):-q.\nu.lp:1:3-4: note: 'X' is unsafe\n\n"
+        );
+    }
+
+    #[test]
+    fn a_long_line_is_shown_around_the_span() {
+        let mut map = SourceMap::new();
+        let text = format!("{}é x {}\n", "a. ".repeat(1000), "b. ".repeat(1000));
+        let f = map.add("l.lp", text.as_str());
+        let at = 3000 + "é ".len() as u32;
+        let d = Diagnostic::error(Span::new(f, at, at + 1), "syntax error");
+        let s = d.render(&map);
+        let lines: Vec<&str> = s.lines().collect();
+        assert_eq!(lines[0], "l.lp:1:3004-3005: error: syntax error");
+        assert!(lines[1].len() < SNIPPET_WIDTH + 20, "{}", lines[1]);
+        assert!(lines[1].starts_with("  1 | …") && lines[1].ends_with('…'));
+        // The caret is under the `x`.
+        let caret = lines[2].find('^').expect("a caret");
+        let x = lines[1].find(" x ").expect("the x") + 1;
+        assert_eq!(
+            lines[1][..x].chars().count(),
+            lines[2][..caret].chars().count()
         );
     }
 
