@@ -26,7 +26,32 @@ use std::process::ExitCode;
 /// clingo's exit code for errors in the input or the command line.
 const EXIT_ERROR: u8 = 65;
 
+/// The stack of the thread that runs aspire. Parsing, rewriting, grounding and printing
+/// walk terms recursively, up to [`aspire_syntax::MAX_DEPTH`] levels deep, and the
+/// grounder's join recurses once per body literal; a term 100,000 levels deep needs
+/// about a hundred megabytes of stack (measured in the release and the test build), a
+/// body of 100,000 literals less. The memory is only address space until a deep input
+/// touches it.
+const STACK_BYTES: usize = 1 << 30;
+
+/// Runs [`run_main`] on a thread with a [`STACK_BYTES`] stack. Where the address space
+/// is too small for it (`ulimit -v`), a smaller stack is tried, and at last the main
+/// thread's own, so a constrained system still runs every ordinary input.
 fn main() -> ExitCode {
+    for bytes in [STACK_BYTES, STACK_BYTES / 4] {
+        let spawned = std::thread::Builder::new()
+            .name("aspire".to_string())
+            .stack_size(bytes)
+            .spawn(run_main);
+        if let Ok(handle) = spawned {
+            // A panic was already reported by the panic hook; exit as Rust's main does.
+            return handle.join().unwrap_or(ExitCode::from(101));
+        }
+    }
+    run_main()
+}
+
+fn run_main() -> ExitCode {
     let argv: Vec<String> = std::env::args().skip(1).collect();
     let args = match args::parse(argv) {
         Ok(a) => a,
