@@ -63,12 +63,27 @@ pub fn compile(scenario: &Scenario, sources: &mut SourceMap) -> Result<Knowledge
         DomainRef::Inline { name, al, sensors } => {
             (sources.add(name.clone(), al.clone()), sensors.clone())
         }
-        DomainRef::File(path) => match std::fs::read_to_string(path) {
-            Ok(text) => {
-                let f = sources.add(path.display().to_string(), text);
+        DomainRef::File(path) => match std::fs::read(path) {
+            Ok(bytes) => {
+                let f = match sources.add_bytes(path.display().to_string(), bytes) {
+                    Ok(f) => f,
+                    Err(d) => {
+                        diags.push(d);
+                        return Err(diags);
+                    }
+                };
+                // Without a sensor file next to the domain, the agent sees every fluent.
                 let sensors_path = path.with_extension("sensors.lp");
-                let sensors = std::fs::read_to_string(&sensors_path)
-                    .unwrap_or_else(|_| FULL_SENSORS_LP.to_string());
+                let sensors = match std::fs::read(&sensors_path) {
+                    Ok(bytes) => match aspire_base::decode_utf8(bytes) {
+                        Ok(text) => text,
+                        Err(bad) => {
+                            diags.push(bad.report(sources, sensors_path.display().to_string()));
+                            return Err(diags);
+                        }
+                    },
+                    Err(_) => FULL_SENSORS_LP.to_string(),
+                };
                 (f, sensors)
             }
             Err(e) => {

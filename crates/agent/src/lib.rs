@@ -148,14 +148,24 @@ pub fn run_text_with_domain_and(
 
 /// Runs a scenario file.
 pub fn run_file(path: &Path) -> Result<Trace, Error> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
+    let bytes = std::fs::read(path).map_err(|e| {
         Error::Io(format!(
             "{}: the scenario could not be read: {e}",
             path.display()
         ))
     })?;
+    let name = path.display().to_string();
+    let text = match aspire_base::decode_utf8(bytes) {
+        Ok(text) => text,
+        Err(bad) => {
+            let mut sources = SourceMap::new();
+            let mut diags = Diagnostics::new();
+            diags.push(bad.report(&mut sources, name));
+            return Err(Error::Input(Box::new((sources, diags))));
+        }
+    };
     let dir = path.parent().unwrap_or(Path::new("."));
-    run_text(&path.display().to_string(), &text, dir)
+    run_text(&name, &text, dir)
 }
 
 /// Runs built-in scenario `i` (0-based) of [`BUILTIN_SCENARIOS`].

@@ -119,14 +119,23 @@ fn run_al(args: &args::Args) -> ExitCode {
     let mut sources = SourceMap::new();
     let mut strings = Strings::new();
     let mut files = Vec::new();
+    let mut diags = Diagnostics::new();
     for f in &args.files {
-        match std::fs::read_to_string(f) {
-            Ok(text) => files.push(sources.add(f.as_str(), text)),
+        match std::fs::read(f) {
+            Ok(bytes) => match sources.add_bytes(f.as_str(), bytes) {
+                Ok(file) => files.push(file),
+                Err(d) => diags.push(d),
+            },
             Err(_) => {
                 eprintln!("<cmd>: error: file could not be opened:\n  {f}\n");
                 return ExitCode::from(EXIT_ERROR);
             }
         }
+    }
+    if diags.has_errors() {
+        run::report(&diags, &sources, &args.warnings);
+        eprintln!("*** ERROR: (aspire): translation failed");
+        return ExitCode::from(EXIT_ERROR);
     }
     match aspire_al::compile(&sources, &files, &mut strings) {
         Ok(t) => {

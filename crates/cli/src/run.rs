@@ -151,8 +151,8 @@ fn is_aspif(bytes: &[u8]) -> bool {
 enum Inputs {
     /// Every input is aspif: their concatenated bytes.
     Aspif(Vec<u8>),
-    /// Logic programs; the text of standard input when it was read.
-    Programs(Option<String>),
+    /// Logic programs; the bytes of standard input when it was read.
+    Programs(Option<Vec<u8>>),
 }
 
 fn classify_inputs(files: &[String]) -> Result<Inputs, String> {
@@ -191,8 +191,7 @@ fn classify_inputs(files: &[String]) -> Result<Inputs, String> {
     if kinds.iter().any(|&a| a) {
         return Err("aspif input cannot be combined with logic programs".to_string());
     }
-    let text = stdin_bytes.map(|b| String::from_utf8_lossy(&b).into_owned());
-    Ok(Inputs::Programs(text))
+    Ok(Inputs::Programs(stdin_bytes))
 }
 
 /// `--mode=clingo` (and `--text` without a mode: ground and print text). Aspif input is
@@ -217,7 +216,7 @@ pub fn clingo(args: &Args) -> ExitCode {
     let mut ctl = Control::new(options(args));
     for f in &files {
         match (f.as_str(), &stdin_text) {
-            ("-", Some(text)) => ctl.add_text("<stdin>", text),
+            ("-", Some(bytes)) => ctl.add_bytes("<stdin>", bytes.clone()),
             _ => ctl.load(f),
         }
     }

@@ -190,6 +190,20 @@ impl Control {
         );
     }
 
+    /// Adds program text given as bytes (standard input read by the caller) under a
+    /// made-up file name: text that is not UTF-8 is an error at its first invalid
+    /// sequence.
+    pub fn add_bytes(&mut self, name: &str, bytes: Vec<u8>) {
+        self.loader.load_bytes(
+            name,
+            bytes,
+            InputKind::of(name),
+            &mut self.sources,
+            self.symbols.strings_mut(),
+            &mut self.diagnostics,
+        );
+    }
+
     /// Adds a parsed program (its names must be interned in this session's symbol
     /// table, see [`Control::with_symbols`]).
     pub fn add_ast(&mut self, program: &aspire_syntax::ast::Program) {

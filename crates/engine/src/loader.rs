@@ -9,7 +9,9 @@
 //!
 //! Every problem is a [`Diagnostic`] with the span of the `#include` (or none for
 //! command-line files), in clingo's words: `file could not be opened:` followed by the
-//! path.
+//! path. Files and standard input are read as bytes and decoded by
+//! [`SourceMap::add_bytes`], so text that is not UTF-8 is an error at the line and
+//! column of its first invalid sequence.
 
 use aspire_base::{Diagnostic, Diagnostics, FileId, HashSet, Severity, SourceMap, Span, Strings};
 use aspire_syntax::ast::{IncludeTarget, Program, StatementKind};
@@ -73,22 +75,14 @@ impl Loader {
         diags: &mut Diagnostics,
     ) {
         if path == "-" {
-            let mut text = String::new();
-            if let Err(e) = std::io::stdin().read_to_string(&mut text) {
+            let mut bytes = Vec::new();
+            if let Err(e) = std::io::stdin().read_to_end(&mut bytes) {
                 diags.push(Diagnostic::global_error(format!(
                     "file could not be opened:\n  <stdin>: {e}"
                 )));
                 return;
             }
-            self.load_text(
-                "<stdin>",
-                text,
-                InputKind::Lp,
-                None,
-                sources,
-                strings,
-                diags,
-            );
+            self.load_bytes("<stdin>", bytes, InputKind::Lp, sources, strings, diags);
             return;
         }
         self.load_file(Path::new(path), None, sources, strings, diags);
@@ -107,6 +101,36 @@ impl Loader {
         diags: &mut Diagnostics,
     ) {
         let file = sources.add(name, text);
+        self.load_added(file, kind, dir, sources, strings, diags);
+    }
+
+    /// Loads text given as bytes (standard input): text that is not UTF-8 is an error
+    /// at its first invalid sequence (`aspire_base::decode`).
+    pub fn load_bytes(
+        &mut self,
+        name: &str,
+        bytes: Vec<u8>,
+        kind: InputKind,
+        sources: &mut SourceMap,
+        strings: &mut Strings,
+        diags: &mut Diagnostics,
+    ) {
+        match sources.add_bytes(name, bytes) {
+            Ok(file) => self.load_added(file, kind, None, sources, strings, diags),
+            Err(d) => diags.push(d),
+        }
+    }
+
+    /// Parses file `file` of `sources` and follows its includes.
+    fn load_added(
+        &mut self,
+        file: FileId,
+        kind: InputKind,
+        dir: Option<&Path>,
+        sources: &mut SourceMap,
+        strings: &mut Strings,
+        diags: &mut Diagnostics,
+    ) {
         if kind == InputKind::Al {
             self.loaded.push(Loaded {
                 file,
@@ -175,18 +199,8 @@ impl Loader {
             }
             return;
         }
-        let text = match std::fs::read(path) {
-            Ok(bytes) => match String::from_utf8(bytes) {
-                Ok(t) => t,
-                Err(_) => {
-                    diags.push(Diagnostic::new(
-                        Severity::Error,
-                        from,
-                        format!("file is not valid UTF-8:\n  {shown}"),
-                    ));
-                    return;
-                }
-            },
+        let bytes = match std::fs::read(path) {
+            Ok(bytes) => bytes,
             Err(_) => {
                 diags.push(Diagnostic::new(
                     Severity::Error,
@@ -199,7 +213,10 @@ impl Loader {
         self.seen.insert(key);
         let dir = path.parent().map(Path::to_path_buf);
         let kind = InputKind::of(&shown);
-        self.load_text(&shown, text, kind, dir.as_deref(), sources, strings, diags);
+        match sources.add_bytes(shown, bytes) {
+            Ok(file) => self.load_added(file, kind, dir.as_deref(), sources, strings, diags),
+            Err(d) => diags.push(d),
+        }
     }
 }
 
