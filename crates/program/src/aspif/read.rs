@@ -7,7 +7,8 @@
 //! hostile `1 0 4000000000 …` fails at the end of the line instead of reserving memory.
 //!
 //! Invariants of the result: every program satisfies [`GroundProgram::validate`];
-//! `atom_count` is the largest atom seen in this step or any earlier one.
+//! `atom_count` is the largest atom of the statements of this step or any earlier one
+//! (after renumbering, see `dense.rs`).
 
 use crate::atom::{Atom, AtomLit, Weight, WeightedLit};
 use crate::program::{
@@ -62,7 +63,9 @@ pub fn read(input: &[u8], symbols: &mut SymbolTable) -> Result<Aspif, AspifError
         symbols,
         atom_count: 0,
     };
-    r.read_all()
+    let mut aspif = r.read_all()?;
+    super::dense::densify(&mut aspif.steps, input.len());
+    Ok(aspif)
 }
 
 struct Reader<'a, 't> {
@@ -205,13 +208,18 @@ impl<'a> Reader<'a, '_> {
         let n = self.count("the number of weighted literals")?;
         let mut v = Vec::new();
         for _ in 0..n {
+            let atom_count = self.atom_count;
             let lit = self.lit()?;
             let weight = if positive {
                 self.int(0, i32::MAX as i64, "a non-negative weight")?
             } else {
                 self.weight("a weight")?
             };
-            if !(positive && weight == 0) {
+            if positive && weight == 0 {
+                // A dropped literal names no atom: `atom_count` is the largest atom of
+                // the program's statements, so a written program reads back the same.
+                self.atom_count = atom_count;
+            } else {
                 v.push(WeightedLit::new(lit, weight));
             }
         }

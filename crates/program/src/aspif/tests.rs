@@ -247,3 +247,58 @@ fn writer_rejects_what_aspif_cannot_carry() {
     w.write_step(&GroundProgram::new(), &t).unwrap();
     assert!(w.write_step(&GroundProgram::new(), &t).is_err());
 }
+
+#[test]
+fn sparse_atoms_are_renumbered_by_rank() {
+    let mut t = SymbolTable::new();
+    // 30 bytes naming atom 2147483647: one atom, not two billion.
+    let f = read_str("asp 1 0 0\n1 0 1 2147483647 0 0\n0\n", &mut t).unwrap();
+    assert_eq!(f.steps[0].atom_count, 1);
+    assert_eq!(f.steps[0].rules[0].head, [Atom::new(1)]);
+    // Ranking keeps the order and the signs, in every kind of statement and across
+    // steps; each step counts the atoms of its own and the earlier steps.
+    let text = "asp 1 0 0 incremental
+1 1 1 900000 0 1 -70000
+4 1 a 1 900000
+5 70000 1
+0
+1 0 1 5 1 1 2 900000 1 -3000000 2
+2 0 1 -5 3
+3 1 70000
+6 1 -900000
+7 1 5 1 0 1 900000
+8 0 1 1 3000000
+0
+";
+    let f = read_str(text, &mut t).unwrap();
+    let [s1, s2] = f.steps.as_slice() else {
+        panic!("two steps")
+    };
+    assert_eq!((s1.atom_count, s2.atom_count), (3, 4));
+    assert_eq!(
+        to_string(&f.steps, &t).unwrap(),
+        "asp 1 0 0 incremental
+1 1 1 3 0 1 -2
+4 1 a 1 3
+5 2 1
+0
+1 0 1 1 1 1 2 3 1 -4 2
+2 0 1 -1 3
+3 1 2
+6 1 -3
+7 1 1 1 0 1 3
+8 0 1 1 4
+0
+"
+    );
+    assert_eq!(s1.atom_names, [(Atom::new(3), t.constant_str("a", false))]);
+}
+
+#[test]
+fn a_zero_weight_literal_names_no_atom() {
+    let mut t = SymbolTable::new();
+    let p = &read_str("asp 1 0 0\n1 0 1 1 1 1 2 2 1 7 0\n0\n", &mut t)
+        .unwrap()
+        .steps[0];
+    assert_eq!(p.atom_count, 2);
+}
