@@ -4,17 +4,17 @@
 //! into a message on standard error and exit code 65, as clingo does. No library below
 //! exits the process.
 
-/// The allocator of the binary: aspire's grounder and solver allocate many small
-/// objects, and mimalloc measured more than twice as fast as the system allocator on an
-/// agent step (docs/PERFORMANCE.md). Libraries leave the choice to their embedder.
+/// The allocator of the binary: mimalloc, exiting as clingo does when memory runs out
+/// ([`memory`]).
 #[global_allocator]
-static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+static GLOBAL: memory::Allocator = memory::Allocator;
 
 mod args;
 mod cpu;
 mod help;
 mod incmode;
 mod interrupt;
+mod memory;
 mod output;
 mod run;
 mod verify;

@@ -155,7 +155,10 @@ impl Printer {
             0 | 1 => {
                 let c = self.comment();
                 writeln!(self.out, "{c}{version}")?;
-                writeln!(self.out, "{c}Reading from {input}")
+                writeln!(self.out, "{c}Reading from {input}")?;
+                // Shown before grounding starts, and kept if grounding runs out of
+                // memory (the exit of `memory.rs` cannot reach this buffer).
+                self.out.flush()
             }
             2 => {
                 self.json.solver = version;
