@@ -1,0 +1,2 @@
+#include "not-utf8.lp".
+c.

@@ -1,0 +1,2 @@
+sort s = {a}.
+inertial p(sÿ).
