@@ -6,9 +6,8 @@
 //! writer must accept what the reader accepted, reading the text again must give the
 //! same steps, and writing those must give the same text byte for byte.
 //!
-//! One known difference is allowed (`/work/status/bugs.md` #7): the reader drops
-//! literals of weight 0 from weight bodies but counts their atoms in `atom_count`, so
-//! after a round trip `atom_count` may be smaller (never larger); all else must match.
+//! Inputs naming huge atoms (up to 2147483647) are read with their atoms renumbered by
+//! rank, so the round trip must hold for them too; the dictionary has such numbers.
 #![no_main]
 
 use aspire_program::SymbolTable;
@@ -56,15 +55,13 @@ fuzz_target!(|data: &[u8]| {
         "the number of steps changed"
     );
     for (i, (a, b)) in first.steps.iter().zip(&second.steps).enumerate() {
+        assert!(b == a, "step {i} changed in the round trip:\n{text}");
         assert!(
-            b.atom_count <= a.atom_count,
-            "step {i}: atom_count grew from {} to {}",
+            a.atom_count as usize <= data.len().max(1),
+            "step {i}: {} atoms from {} bytes",
             a.atom_count,
-            b.atom_count
+            data.len()
         );
-        let mut b = b.clone();
-        b.atom_count = a.atom_count;
-        assert!(&b == a, "step {i} changed in the round trip:\n{text}");
     }
     assert_eq!(
         write(&second, &symbols),

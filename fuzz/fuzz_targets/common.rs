@@ -7,10 +7,7 @@
 //! coverage feedback steers the mutation of decisions. After the input is used up every
 //! decision reads 0, so a short input is a small program.
 //!
-//! Known bugs (`/work/status/bugs.md`) are kept out by the generators, each with its
-//! number, so that a run stops only on new ones; remove a guard when its bug is fixed.
-//! The guards for #1-#5 were removed when those bugs were fixed (169acbf, ef3f731,
-//! bd759d5); `ground` and `solve` have none at present.
+//! The generators keep no known bug out: every program they can build is judged.
 #![allow(dead_code)]
 
 use aspire_program::{Atom, GroundProgram};

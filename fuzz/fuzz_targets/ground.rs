@@ -20,10 +20,9 @@
 //!   (`aspire_verify::outcome::subset_minimal` over `outcome::cr_atoms`);
 //! - with an objective, `optN`'s optimum equals the brute force's.
 //!
-//! The guards for the bugs #1, #2 and #4 of `/work/status/bugs.md` are gone (fixed in
-//! bd759d5 and 169acbf): `#edge` is generated, programs with a disjunctive rule that has
-//! a head atom in its positive body are judged like all others, and `--cr-mode=subset`
-//! is checked for completeness, not only soundness.
+//! `#edge` is generated, programs with a disjunctive rule that has a head atom in its
+//! positive body are judged like all others, and `--cr-mode=subset` is checked for
+//! completeness, not only soundness.
 #![no_main]
 
 #[path = "common.rs"]
@@ -232,7 +231,7 @@ impl Gen<'_, '_> {
         if self.b.one_in(4) {
             let _ = writeln!(self.out, "#show p/1. #show w(X) : p(X), q(X).");
         }
-        // #edge (u,v) : body.  (bugs.md #4)
+        // #edge (u,v) : body.
         for _ in 0..self.b.below(3) {
             let vars = self.vars();
             let u = self.term(&vars);

@@ -14,10 +14,9 @@
 //! - with minimize statements, finds the optimum and the optimal models (`optN`, `bb` or
 //!   `usc` as the input says): equal to the brute force's.
 //!
-//! The guards for the bugs #2-#5 of `/work/status/bugs.md` are gone (fixed in 169acbf
-//! and ef3f731): disjunctive rules may have a head atom in their positive body (#2),
-//! externals may be atoms that rules define and may be declared twice (#3, #5; the
-//! witness reads them as clasp does), and `#edge` edges are generated (#4).
+//! Disjunctive rules may have a head atom in their positive body, externals may be
+//! atoms that rules define and may be declared twice (the witness reads them as clasp
+//! does), and `#edge` edges are generated.
 #![no_main]
 
 #[path = "common.rs"]
@@ -57,7 +56,7 @@ fn program(b: &mut Bytes<'_>) -> GroundProgram {
             }
             // {H} :- B.
             1 => (HeadKind::Choice, Body::Normal(lits)),
-            // h1 ; ... ; hk :- B.  (a head atom may be in the positive body: bugs.md #2)
+            // h1 ; ... ; hk :- B.  (a head atom may be in the positive body)
             2 => (HeadKind::Disjunctive, Body::Normal(lits)),
             // :- B.
             3 => {
@@ -95,8 +94,8 @@ fn program(b: &mut Bytes<'_>) -> GroundProgram {
             p.add_minimize(priority, lits);
         }
     }
-    // #external a. [v]  for any atoms, defined by rules or not, some twice (bugs.md #3,
-    // #5: an external that a rule can support is not external; a release is final).
+    // #external a. [v]  for any atoms, defined by rules or not, some twice (an external
+    // that a rule can support is not external; a release is final).
     if b.one_in(3) {
         for _ in 0..1 + b.below(4) {
             let atom = *b.pick(&atoms);
@@ -109,7 +108,7 @@ fn program(b: &mut Bytes<'_>) -> GroundProgram {
             p.externals.push(aspire_program::External { atom, value });
         }
     }
-    // #edge (u,v) : l1, ..., ln.  over nodes 0..4 (bugs.md #4).
+    // #edge (u,v) : l1, ..., ln.  over nodes 0..4.
     if b.one_in(3) {
         for _ in 0..1 + b.below(5) {
             let (u, v) = (b.below(4) as i32, b.below(4) as i32);
