@@ -26,12 +26,13 @@ use std::collections::BTreeSet;
 use std::path::Path;
 
 /// How the agent reads a file a scenario names (a domain `.al` file, the sensor model
-/// beside it): the caller's file system (the CLI passes `std::fs::read_to_string`), or
-/// [`no_files`].
-pub type ReadFile<'a> = &'a dyn Fn(&Path) -> std::io::Result<String>;
+/// beside it) as bytes, decoded by the agent so that text that is not UTF-8 is an error
+/// at its line and column: the caller's file system (the CLI passes `std::fs::read`),
+/// or [`no_files`].
+pub type ReadFile<'a> = &'a dyn Fn(&Path) -> std::io::Result<Vec<u8>>;
 
 /// A [`ReadFile`] for runs without a file system: every read fails.
-pub fn no_files(path: &Path) -> std::io::Result<String> {
+pub fn no_files(path: &Path) -> std::io::Result<Vec<u8>> {
     Err(std::io::Error::new(
         std::io::ErrorKind::NotFound,
         format!("{}: no files to read from", path.display()),
@@ -85,10 +86,26 @@ pub fn compile(
             (sources.add(name.clone(), al.clone()), sensors.clone())
         }
         DomainRef::File(path) => match read(path) {
-            Ok(text) => {
-                let f = sources.add(path.display().to_string(), text);
+            Ok(bytes) => {
+                let f = match sources.add_bytes(path.display().to_string(), bytes) {
+                    Ok(f) => f,
+                    Err(d) => {
+                        diags.push(d);
+                        return Err(diags);
+                    }
+                };
+                // Without a sensor file next to the domain, the agent sees every fluent.
                 let sensors_path = path.with_extension("sensors.lp");
-                let sensors = read(&sensors_path).unwrap_or_else(|_| FULL_SENSORS_LP.to_string());
+                let sensors = match read(&sensors_path) {
+                    Ok(bytes) => match aspire_base::decode_utf8(bytes) {
+                        Ok(text) => text,
+                        Err(bad) => {
+                            diags.push(bad.report(sources, sensors_path.display().to_string()));
+                            return Err(diags);
+                        }
+                    },
+                    Err(_) => FULL_SENSORS_LP.to_string(),
+                };
                 (f, sensors)
             }
             Err(e) => {

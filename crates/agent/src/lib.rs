@@ -94,6 +94,26 @@ pub fn run_text(
     run(name, text, dir, None, read, config)
 }
 
+/// Runs the scenario file read as `bytes` (named `name`): [`run_text`] once the bytes
+/// are decoded; text that is not UTF-8 is an error at its line and column.
+pub fn run_bytes(
+    name: &str,
+    bytes: Vec<u8>,
+    dir: &Path,
+    read: ReadFile<'_>,
+    config: &Config,
+) -> Result<Trace, Error> {
+    match aspire_base::decode_utf8(bytes) {
+        Ok(text) => run_text(name, &text, dir, read, config),
+        Err(bad) => {
+            let mut sources = SourceMap::new();
+            let mut diags = Diagnostics::new();
+            diags.push(bad.report(&mut sources, name));
+            Err(Error::Input(Box::new((sources, diags))))
+        }
+    }
+}
+
 /// Runs the scenario in `text` against a domain given in memory (it replaces the
 /// scenario's `domain` field).
 pub fn run_text_with_domain(

@@ -3,7 +3,7 @@
 use std::path::Path;
 
 fn error_of(text: &str) -> String {
-    let read = |p: &Path| std::fs::read_to_string(p);
+    let read = |p: &Path| std::fs::read(p);
     match aspire_agent::run_text(
         "bad.toml",
         text,

@@ -5,11 +5,10 @@
 //! for the input. No library below exits the process. Standard error may be closed:
 //! its writes ([`eout!`]) ignore failures instead of panicking.
 
-/// The allocator of the binary: aspire's grounder and solver allocate many small
-/// objects, and mimalloc measured more than twice as fast as the system allocator on an
-/// agent step (docs/PERFORMANCE.md). Libraries leave the choice to their embedder.
+/// The allocator of the binary: mimalloc, exiting as clingo does when memory runs out
+/// ([`memory`]).
 #[global_allocator]
-static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
+static GLOBAL: memory::Allocator = memory::Allocator;
 
 /// Writes a line to standard error, ignoring a failure (a closed standard error must
 /// not stop, let alone crash, a run).
@@ -26,6 +25,7 @@ mod cpu;
 mod help;
 mod incmode;
 mod interrupt;
+mod memory;
 mod output;
 mod run;
 mod solve;
@@ -56,7 +56,32 @@ fn out_text(text: &str) -> bool {
         .is_ok()
 }
 
+/// The stack of the thread that runs aspire. Parsing, rewriting, grounding and printing
+/// walk terms recursively, up to [`aspire_syntax::MAX_DEPTH`] levels deep, and the
+/// grounder's join recurses once per body literal; a term 100,000 levels deep needs
+/// about a hundred megabytes of stack (measured in the release and the test build), a
+/// body of 100,000 literals less. The memory is only address space until a deep input
+/// touches it.
+const STACK_BYTES: usize = 1 << 30;
+
+/// Runs [`run_main`] on a thread with a [`STACK_BYTES`] stack. Where the address space
+/// is too small for it (`ulimit -v`), a smaller stack is tried, and at last the main
+/// thread's own, so a constrained system still runs every ordinary input.
 fn main() -> ExitCode {
+    for bytes in [STACK_BYTES, STACK_BYTES / 4] {
+        let spawned = std::thread::Builder::new()
+            .name("aspire".to_string())
+            .stack_size(bytes)
+            .spawn(run_main);
+        if let Ok(handle) = spawned {
+            // A panic was already reported by the panic hook; exit as Rust's main does.
+            return handle.join().unwrap_or(ExitCode::from(101));
+        }
+    }
+    run_main()
+}
+
+fn run_main() -> ExitCode {
     let start = Instant::now();
     let argv: Vec<String> = std::env::args().skip(1).collect();
     let command = match args::parse(argv) {
@@ -140,14 +165,23 @@ fn run_al(args: &args::AlArgs) -> ExitCode {
     let mut sources = SourceMap::new();
     let mut strings = Strings::new();
     let mut files = Vec::new();
+    let mut diags = Diagnostics::new();
     for f in &args.files {
-        match std::fs::read_to_string(f) {
-            Ok(text) => files.push(sources.add(f.as_str(), text)),
+        match std::fs::read(f) {
+            Ok(bytes) => match sources.add_bytes(f.as_str(), bytes) {
+                Ok(file) => files.push(file),
+                Err(d) => diags.push(d),
+            },
             Err(_) => {
                 eout!("<cmd>: error: file could not be opened:\n  {f}\n");
                 return ExitCode::from(EXIT_ERROR);
             }
         }
+    }
+    if diags.has_errors() {
+        run::report(&diags, &sources, &args.warnings);
+        eprintln!("*** ERROR: (aspire): translation failed");
+        return ExitCode::from(EXIT_ERROR);
     }
     match aspire_al::compile(&sources, &files, &mut strings) {
         Ok(t) => {
@@ -173,13 +207,13 @@ fn run_al(args: &args::AlArgs) -> ExitCode {
 /// Reads a scenario file and runs it; the files its domain names are read relative to
 /// the scenario's directory.
 fn run_scenario_file(path: &std::path::Path, config: &aspire_agent::Config) -> AgentRun {
-    let text = std::fs::read_to_string(path).map_err(|e| {
+    let bytes = std::fs::read(path).map_err(|e| {
         let message = format!("{}: the scenario could not be read: {e}", path.display());
         (None, message)
     })?;
     let dir = path.parent().unwrap_or(std::path::Path::new("."));
-    let read = |p: &std::path::Path| std::fs::read_to_string(p);
-    aspire_agent::run_text(&path.display().to_string(), &text, dir, &read, config)
+    let read = |p: &std::path::Path| std::fs::read(p);
+    aspire_agent::run_bytes(&path.display().to_string(), bytes, dir, &read, config)
         .map_err(agent_error)
 }
 

@@ -230,6 +230,9 @@ impl Printer {
                 self.note(1, &version)?;
                 let more = if inputs.len() > 1 { " ..." } else { "" };
                 self.note(1, &format!("Reading from {}{more}", prettify(&inputs[0])))?;
+                // Shown before grounding starts, and kept if grounding runs out of
+                // memory (the exit of `memory.rs` cannot reach this buffer).
+                self.out().flush()?;
             }
             Format::Json => {
                 self.json.push(None, false, false)?;
