@@ -121,6 +121,9 @@ pub struct Control {
     /// Grounding steps made while the solving half was lent, not yet part of the
     /// program ([`Control::absorb`]).
     pub(crate) held: Vec<GroundProgram>,
+    /// Copies of the programs handed to the grounder, when asked to keep them
+    /// ([`Control::keep_programs`]).
+    kept: Option<Vec<aspire_syntax::ast::Program>>,
 }
 
 impl fmt::Debug for Control {
@@ -164,7 +167,37 @@ impl Control {
             cumulative: None,
             lent: false,
             held: Vec::new(),
+            kept: None,
         }
+    }
+
+    /// For a check against the non-ground program (`--verify`): from now on keep a
+    /// copy of every program handed to the grounder (parsed files, included files,
+    /// added ASTs, AL translations; see [`Control::kept_programs`]), and number and
+    /// name every fact, so that [`Control::model_atoms`] names every true atom of a
+    /// model. Call it before the first `ground`.
+    pub fn keep_programs(&mut self) {
+        self.kept.get_or_insert_with(Vec::new);
+        let config = self.grounder.config_mut();
+        config.emit_all_facts = true;
+        config.atom_names = true;
+    }
+
+    /// The programs handed to the grounder so far, in order, when
+    /// [`Control::keep_programs`] was called (empty otherwise).
+    pub fn kept_programs(&self) -> &[aspire_syntax::ast::Program] {
+        self.kept.as_deref().unwrap_or_default()
+    }
+
+    /// Every named true atom of a model, facts included when [`Control::keep_programs`]
+    /// was called first, and the grounder's own atoms (names starting with `#`, such as
+    /// the CR-rules' `#appl`) too; in atom order.
+    pub fn model_atoms(&self, model: &aspire_solve::Model) -> Vec<Symbol> {
+        model
+            .atoms
+            .iter()
+            .filter_map(|&a| self.symbol_of(a))
+            .collect()
     }
 
     /// Loads a file (`-` is standard input), following its `#include`s.
@@ -285,10 +318,12 @@ impl Control {
                 let program = std::mem::take(&mut self.loader.loaded[i].program);
                 self.record_consts(&program);
                 self.grounder.add(&program, &mut self.symbols);
+                self.keep(program);
             }
         }
         for program in std::mem::take(&mut self.fed_asts) {
             self.grounder.add(&program, &mut self.symbols);
+            self.keep(program);
         }
         if !al.is_empty() {
             match aspire_al::compile(&self.sources, &al, self.symbols.strings_mut()) {
@@ -296,6 +331,7 @@ impl Control {
                     let mut w = t.warnings;
                     self.diagnostics.append(&mut w);
                     self.grounder.add(&t.program, &mut self.symbols);
+                    self.keep(t.program);
                 }
                 Err(mut d) => {
                     self.diagnostics.append(&mut d);
@@ -304,6 +340,12 @@ impl Control {
             }
         }
         Ok(())
+    }
+
+    fn keep(&mut self, program: aspire_syntax::ast::Program) {
+        if let Some(k) = &mut self.kept {
+            k.push(program);
+        }
     }
 
     fn record_consts(&mut self, program: &aspire_syntax::ast::Program) {

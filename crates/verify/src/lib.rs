@@ -9,6 +9,9 @@
 //! - [`reference`]: Clark completion plus lazily added loop formulas on varisat (ASSAT),
 //!   with enumeration, projection and lexicographic optimisation;
 //! - [`brute`]: every interpretation of a program of at most 16 atoms, checked;
+//! - [`nonground`]: is a printed model an answer set of the *non-ground* program? A
+//!   naive instantiation over the model itself, sharing nothing with the grounder, so
+//!   that a grounder bug cannot hide behind the ground program it made;
 //! - [`diff`]: judging another engine's answers (enumeration or optimum) with these;
 //! - [`generate`]: seeded random programs, ground and non-ground, for differential tests.
 //!
@@ -22,6 +25,7 @@ pub mod completion;
 pub mod diff;
 pub mod generate;
 pub mod minimal;
+pub mod nonground;
 pub mod outcome;
 pub mod reduct;
 pub mod reference;
