@@ -162,7 +162,7 @@ fn shown_symbols_and_costs_are_checked() {
         Err(NgError::Rejected(Rejection::Shown { .. }))
     ));
     let text = "{a;b}. :~ a. [1@2] :~ b. [1@2] :~ a. [1@2, x] #maximize { 3@1 : b }.";
-    let (mut ng, m) = prepare(text, &["a b"]);
+    let (ng, m) = prepare(text, &["a b"]);
     let costs = |c: &[(i32, i64)]| {
         ng.clone().check(&Claim {
             atoms: &m[0],
