@@ -12,7 +12,11 @@
 //! `#show` (signatures and `#show t : body.`), `#minimize`/`#maximize` and weak
 //! constraints with priorities and tuples, and, with [`LpConfig::cr_rules`],
 //! consistency-restoring rules `name: head :+ body.` Not generated: `#include` (it needs
-//! files) and theory atoms (out of scope).
+//! files) and theory atoms (out of scope). Three optional classes, each off by default
+//! (`LpConfig::negated_conditions`, `nested_terms`, `show_conditions`; all on in
+//! [`LpConfig::extended`]), add conditional literals with `not` inside, nested terms and
+//! show conditions (`lp_classes`); when they are off the generator draws the same
+//! random numbers as without them, so a seed's default program does not change.
 //!
 //! Programs stay small: constants `1..=domain` (default 2), at most two variables per
 //! rule, each bound by a `dom/1` literal, so that every rule is safe and the ground
@@ -43,6 +47,16 @@ pub struct LpConfig {
     /// The priority `P` of applied CR-rules (`[1@P]`; aspire's default is 0).
     /// `[default: 0]`
     pub cr_priority: i32,
+    /// Conditional literals with `not`/`not not` inside, in the literal and in the
+    /// condition, in bodies, heads and aggregate elements, with anonymous variables
+    /// in negated literals of conditions (see `lp_classes`). `[default: false]`
+    pub negated_conditions: bool,
+    /// Nested terms: functions and tuples inside functions, nested absolute values
+    /// `| |x| - y |` and `||x||`, nested arithmetic. `[default: false]`
+    pub nested_terms: bool,
+    /// `#show t : body.` with negative and conjunctive conditions (`#show x : not t.`,
+    /// `#show y(X) : p(X), not q(X).`). `[default: false]`
+    pub show_conditions: bool,
 }
 
 impl Default for LpConfig {
@@ -53,6 +67,21 @@ impl Default for LpConfig {
             optimization: 35,
             cr_rules: false,
             cr_priority: 0,
+            negated_conditions: false,
+            nested_terms: false,
+            show_conditions: false,
+        }
+    }
+}
+
+impl LpConfig {
+    /// Every class of [`LpConfig`] on (the default shape otherwise).
+    pub fn extended() -> LpConfig {
+        LpConfig {
+            negated_conditions: true,
+            nested_terms: true,
+            show_conditions: true,
+            ..LpConfig::default()
         }
     }
 }
@@ -75,6 +104,8 @@ pub fn lp_program(seed: u64, config: &LpConfig) -> LpProgram {
         d: config.domain.clamp(1, 4) as i64,
         features: Vec::new(),
         constant_defined: false,
+        negated_conditions: config.negated_conditions,
+        nested_terms: config.nested_terms,
     };
     let mut text = String::new();
     let mut clingo = String::new();
@@ -133,6 +164,13 @@ pub fn lp_program(seed: u64, config: &LpConfig) -> LpProgram {
             cr += 1;
         }
     }
+    if config.show_conditions && g.rng.chance(50) {
+        let shows = g.show_conditions();
+        text.push_str(&shows);
+        text.push('\n');
+        clingo.push_str(&shows);
+        clingo.push('\n');
+    }
     if cr > 0 || g.rng.chance(20) {
         // Every predicate of the program, so that only cr_appl/2 is hidden.
         let mut shows = String::new();
@@ -157,29 +195,33 @@ pub fn lp_program(seed: u64, config: &LpConfig) -> LpProgram {
     }
 }
 
-struct Gen {
-    rng: Rng,
-    d: i64,
-    features: Vec<&'static str>,
+pub(super) struct Gen {
+    pub(super) rng: Rng,
+    pub(super) d: i64,
+    pub(super) features: Vec<&'static str>,
     /// Whether `#const n` was defined (it may be defined once).
     constant_defined: bool,
+    /// [`LpConfig::negated_conditions`].
+    pub(super) negated_conditions: bool,
+    /// [`LpConfig::nested_terms`].
+    pub(super) nested_terms: bool,
 }
 
 /// The variables a rule may use; each is bound by `dom(V)`.
 const VARS: [&str; 2] = ["X", "Y"];
 
 impl Gen {
-    fn feature(&mut self, f: &'static str) {
+    pub(super) fn feature(&mut self, f: &'static str) {
         self.features.push(f);
     }
 
     /// A constant of the domain.
-    fn constant(&mut self) -> String {
+    pub(super) fn constant(&mut self) -> String {
         self.rng.range(1, self.d).to_string()
     }
 
     /// A term over the rule's variables `vars` (or a constant).
-    fn simple(&mut self, vars: &[&str]) -> String {
+    pub(super) fn simple(&mut self, vars: &[&str]) -> String {
         if !vars.is_empty() && self.rng.chance(70) {
             self.rng.pick(vars).to_string()
         } else {
@@ -188,7 +230,10 @@ impl Gen {
     }
 
     /// An atom (no sign) over `vars`.
-    fn atom(&mut self, vars: &[&str]) -> String {
+    pub(super) fn atom(&mut self, vars: &[&str]) -> String {
+        if self.nested_terms && self.rng.chance(15) {
+            return self.nested_atom(vars);
+        }
         match self.rng.below(9) {
             0 | 1 => format!("p({})", self.simple(vars)),
             2 | 3 => format!("q({})", self.simple(vars)),
@@ -208,6 +253,9 @@ impl Gen {
 
     /// Facts with a pool and a function symbol.
     fn fact(&mut self) -> String {
+        if self.nested_terms && self.rng.chance(30) {
+            return self.nested_fact();
+        }
         self.feature("pool");
         let a = self.constant();
         let b = self.constant();
@@ -219,7 +267,10 @@ impl Gen {
     }
 
     /// An arithmetic term over `vars`.
-    fn arith(&mut self, vars: &[&str]) -> String {
+    pub(super) fn arith(&mut self, vars: &[&str]) -> String {
+        if self.nested_terms && self.rng.chance(25) {
+            return self.nested_arith(vars);
+        }
         let a = self.simple(vars);
         let b = self.simple(vars);
         self.feature("arithmetic");
@@ -247,6 +298,9 @@ impl Gen {
     /// A comparison over `vars` (also strings, tuples, `#inf`/`#sup`).
     fn comparison(&mut self, vars: &[&str]) -> String {
         self.feature("comparison");
+        if self.nested_terms && self.rng.chance(20) {
+            return self.nested_comparison(vars);
+        }
         let op = *self.rng.pick(&["=", "!=", "<", "<=", ">", ">="]);
         match self.rng.below(10) {
             0 => {
@@ -272,6 +326,9 @@ impl Gen {
     /// An aggregate over `vars` with one or two guards.
     fn aggregate(&mut self, vars: &[&str]) -> String {
         let x = self.simple(vars);
+        if self.negated_conditions && self.rng.chance(25) {
+            return self.negated_aggregate(vars);
+        }
         let (name, elements) = match self.rng.below(5) {
             0 => ("#count", format!("Z : p(Z); Z : q(Z), Z != {x}")),
             1 => ("#sum", format!("Z,a : q(Z); -{x},b : s; 1,c : not t")),
@@ -304,7 +361,10 @@ impl Gen {
     }
 
     /// A body literal over `vars`.
-    fn literal(&mut self, vars: &[&str]) -> String {
+    pub(super) fn literal(&mut self, vars: &[&str]) -> String {
+        if self.negated_conditions && self.rng.chance(20) {
+            return self.negated_conditional(vars);
+        }
         match self.rng.below(20) {
             0..=6 => self.atom(vars),
             7..=9 => {
@@ -357,7 +417,7 @@ impl Gen {
     }
 
     /// `:- body.` suffix: ` :- body` or nothing.
-    fn rule_body(&mut self, vars: &[&str]) -> String {
+    pub(super) fn rule_body(&mut self, vars: &[&str]) -> String {
         let b = self.body(vars);
         if b.is_empty() {
             String::new()
@@ -379,7 +439,10 @@ impl Gen {
                 self.feature("disjunction");
                 let a = self.head_atom(&vars);
                 let b = self.head_atom(&vars);
-                if self.rng.chance(25) {
+                if self.negated_conditions && self.rng.chance(30) {
+                    let e = self.negated_head_element();
+                    format!("{a} ; {e}{}.", self.rule_body(&vars))
+                } else if self.rng.chance(25) {
                     self.feature("conditional-literal");
                     format!("{a} ; q(Z) : dom(Z), Z > 1{}.", self.rule_body(&vars))
                 } else {
@@ -444,6 +507,10 @@ impl Gen {
             1 => {
                 let b = self.head_atom(vars);
                 format!("{a}; {b}")
+            }
+            _ if self.negated_conditions && self.rng.chance(40) => {
+                let e = self.negated_head_element();
+                format!("{a}; {e}")
             }
             _ => {
                 self.feature("conditional-literal");
@@ -558,6 +625,20 @@ mod tests {
             cr_rules: true,
             ..LpConfig::default()
         };
+        for seed in 0..50 {
+            assert_eq!(lp_program(seed, &c), lp_program(seed, &c));
+        }
+    }
+
+    #[test]
+    fn the_extended_classes_appear() {
+        let c = LpConfig::extended();
+        let mut seen: Vec<&str> = (0..500).flat_map(|s| lp_program(s, &c).features).collect();
+        seen.sort_unstable();
+        seen.dedup();
+        for f in ["negated-condition", "nested-term", "show-condition"] {
+            assert!(seen.contains(&f), "no program uses {f}");
+        }
         for seed in 0..50 {
             assert_eq!(lp_program(seed, &c), lp_program(seed, &c));
         }
