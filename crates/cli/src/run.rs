@@ -224,6 +224,9 @@ pub fn clingo(args: &Args) -> ExitCode {
     if args.text {
         return gringo_output(args, &mut ctl);
     }
+    if args.verify {
+        ctl.keep_programs();
+    }
     let mut printer =
         Printer::new(args.outf, args.quiet, args.enum_mode).with_verbosity(args.verbose);
     let _ = printer.header(&args.files);
@@ -365,8 +368,13 @@ fn solve_and_print(
     }
     if let Some(v) = &verifier {
         eprintln!(
-            "*** Info : (aspire): --verify: {} models checked",
-            v.checked
+            "*** Info : (aspire): --verify: {} models checked{}",
+            v.checked,
+            if v.nonground_on() {
+                " (ground and non-ground)"
+            } else {
+                ""
+            }
         );
     }
     say_interrupted(&summary);

@@ -326,9 +326,16 @@ impl Ev<'_> {
         {
             let atoms = self.ground_atoms(a, s)?;
             return Ok(match atoms.as_slice() {
-                [] => Some(F::True),
-                [x] => self.m.index(*x).map(F::Atom),
-                _ => return Err(NgError::unsupported("an interval in a conditional literal")),
+                // Undefined: the conditional literal is false (clingo: `q :- p(a+0) :
+                // #true.` does not derive q).
+                [] => None,
+                // An interval: the literal holds if one of its values does (clingo:
+                // `s :- p(2*(X..X+1)-3) : X = 2.` holds with p(3) alone).
+                xs => {
+                    let m = self.m;
+                    let fs: Vec<F> = xs.iter().filter_map(|&x| m.index(x)).map(F::Atom).collect();
+                    (!fs.is_empty()).then(|| F::or(fs))
+                }
             });
         }
         Ok(self.lit_holds(l, s)?.then_some(F::True))

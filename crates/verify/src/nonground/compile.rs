@@ -182,25 +182,23 @@ impl Compiler<'_> {
             }
             StatementKind::External(e) => {
                 let value = match &e.value {
-                    None => ExternalValue::False,
-                    Some(t) => match &t.kind {
-                        TermKind::Function { name, args } if args.is_empty() => {
-                            match self.tab.str(*name) {
-                                "true" => ExternalValue::True,
-                                "free" => ExternalValue::Free,
-                                "false" | "release" => ExternalValue::False,
-                                _ => return Err(NgError::unsupported("an external's value")),
-                            }
-                        }
-                        _ => return Err(NgError::unsupported("an external's value")),
-                    },
+                    None => Term::Sym(self.tab.constant_str("false", false)),
+                    Some(t) => {
+                        let alts = self.up.term(t);
+                        let [t] = &alts[..] else {
+                            return Err(NgError::unsupported("an external's value with a pool"));
+                        };
+                        self.term(t, &mut sc)?
+                    }
                 };
                 let bodies = self.body(&e.body, &mut sc)?;
                 for a in self.up.atom(&e.atom) {
                     let a = self.atom(&a, &mut sc)?;
-                    let extra = vars_of(&a.args);
+                    let mut extra = vars_of(&a.args);
+                    extra.extend(vars_of(std::slice::from_ref(&value)));
                     for b in &bodies {
-                        kinds.push((Kind::External(a.clone(), b.clone(), value), extra.clone()));
+                        let kind = Kind::External(a.clone(), b.clone(), value.clone());
+                        kinds.push((kind, extra.clone()));
                     }
                 }
             }

@@ -22,15 +22,29 @@
 //!   elements whose literal and condition hold.
 //!
 //! An instance whose head has a term without a value (undefined arithmetic) does not
-//! exist, as in clingo.
+//! exist, as in clingo; a disjunct's literal without a value drops the whole
+//! instance too (`p(0/X) ; q :- X = 0.` has the answer set {}), while a pool makes
+//! separate rules first (`p(0/X;1) ; q` keeps `p(1) ; q`).
 
 use super::body::Ev;
 use super::eval::{self, Subst, has_unbound};
 use super::formula::F;
-use super::ir::{Guard, Head, HeadElem, Lit, LitKind};
+use super::ir::{CondLit, Guard, Head, HeadElem, Lit, LitKind};
+use super::unpool::combinations;
 use super::{NgError, aggregate};
 use aspire_program::Symbol;
 use aspire_syntax::ast::{AggregateFunction, Sign};
+
+/// The most separate rules one disjunctive head instance may stand for.
+pub const MAX_DISJUNCTION_RULES: usize = 10_000;
+
+/// One value of a disjunct: an atom (its index in M, if true), or another literal,
+/// true or false in M.
+#[derive(Clone, Debug, PartialEq, Eq)]
+enum Alt {
+    Atom(Option<u32>),
+    Holds(bool),
+}
 
 /// The head of a reduct rule.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -64,54 +78,7 @@ impl Ev<'_> {
         match h {
             Head::None => Ok(false),
             Head::Lit(l) => self.head_lit(l, s, body, out),
-            Head::Disj(elems) => {
-                let mut live: Vec<(F, u32)> = Vec::new();
-                let mut other_live = false;
-                for e in elems {
-                    let lit = &e.lit;
-                    self.solve(&e.cond, s, &mut |ev, s, parts| {
-                        match (&lit.kind, lit.sign) {
-                            (LitKind::Atom(a), Sign::Pos) => {
-                                let atoms = ev.ground_atoms(a, s)?;
-                                if atoms.len() > 1 {
-                                    return Err(NgError::unsupported(
-                                        "an interval in a disjunctive head",
-                                    ));
-                                }
-                                if let Some(i) = atoms.first().and_then(|&x| ev.m.index(x)) {
-                                    let c = F::and(parts.iter().cloned());
-                                    if !live.contains(&(c.clone(), i)) {
-                                        live.push((c, i));
-                                    }
-                                }
-                            }
-                            _ => other_live |= ev.lit_holds(lit, s)?,
-                        }
-                        Ok(())
-                    })?;
-                }
-                if other_live {
-                    return Ok(true);
-                }
-                match live.len() {
-                    0 => Ok(false),
-                    1 => {
-                        let (c, i) = live.pop().expect("one live element");
-                        out.push(GRule {
-                            body: F::and([body.clone(), c]),
-                            head: GHead::Atoms(vec![i]),
-                        });
-                        Ok(true)
-                    }
-                    _ => {
-                        out.push(GRule {
-                            body: body.clone(),
-                            head: GHead::Disj(live),
-                        });
-                        Ok(true)
-                    }
-                }
-            }
+            Head::Disj(elems) => self.disjunction(elems, s, body, out),
             Head::Choice {
                 func,
                 left,
@@ -119,6 +86,86 @@ impl Ev<'_> {
                 elems,
             } => self.choice(*func, left, right, elems, s, body, out),
         }
+    }
+
+    /// A disjunctive head. A disjunct with several values (an interval) stands for
+    /// separate rules, one per combination of values (as a pool does); a disjunct
+    /// without a value drops the whole instance.
+    fn disjunction(
+        &mut self,
+        elems: &[CondLit],
+        s: &mut Subst,
+        body: &F,
+        out: &mut Vec<GRule>,
+    ) -> Result<bool, NgError> {
+        // Each element instance (its condition true in M): its condition's formula
+        // and the alternatives of its literal.
+        let mut insts: Vec<(F, Vec<Alt>)> = Vec::new();
+        let mut undefined = false;
+        for e in elems {
+            let lit = &e.lit;
+            self.solve(&e.cond, s, &mut |ev, s, parts| {
+                let alts = match &lit.kind {
+                    LitKind::Atom(a) if !a.args.iter().any(|t| has_unbound(t, s)) => {
+                        let atoms = ev.ground_atoms(a, s)?;
+                        atoms
+                            .iter()
+                            .map(|&x| match lit.sign {
+                                Sign::Pos => Alt::Atom(ev.m.index(x)),
+                                Sign::Not => Alt::Holds(!ev.m.contains(x)),
+                                Sign::NotNot => Alt::Holds(ev.m.contains(x)),
+                            })
+                            .collect()
+                    }
+                    _ => vec![Alt::Holds(ev.lit_holds(lit, s)?)],
+                };
+                undefined |= alts.is_empty();
+                insts.push((F::and(parts.iter().cloned()), alts));
+                Ok(())
+            })?;
+        }
+        if undefined {
+            return Ok(true);
+        }
+        let width: usize = insts.iter().map(|(_, a)| a.len()).product();
+        if width > MAX_DISJUNCTION_RULES {
+            return Err(NgError::unsupported(
+                "a disjunctive head with too many interval values",
+            ));
+        }
+        let alts: Vec<Vec<(F, Alt)>> = insts
+            .into_iter()
+            .map(|(c, alts)| alts.into_iter().map(|a| (c.clone(), a)).collect())
+            .collect();
+        for combo in combinations(&alts) {
+            if combo.iter().any(|(_, a)| *a == Alt::Holds(true)) {
+                // A live disjunct that is not an atom: the reduct's head is true.
+                continue;
+            }
+            let mut live: Vec<(F, u32)> = Vec::new();
+            for (c, a) in combo {
+                if let Alt::Atom(Some(i)) = a
+                    && !live.contains(&(c.clone(), i))
+                {
+                    live.push((c, i));
+                }
+            }
+            match live.len() {
+                0 => return Ok(false),
+                1 => {
+                    let (c, i) = live.pop().expect("one live element");
+                    out.push(GRule {
+                        body: F::and([body.clone(), c]),
+                        head: GHead::Atoms(vec![i]),
+                    });
+                }
+                _ => out.push(GRule {
+                    body: body.clone(),
+                    head: GHead::Disj(live),
+                }),
+            }
+        }
+        Ok(true)
     }
 
     fn head_lit(
@@ -166,6 +213,27 @@ impl Ev<'_> {
         body: &F,
         out: &mut Vec<GRule>,
     ) -> Result<bool, NgError> {
+        // The bounds first: a bound without a value drops the whole instance.
+        let mut bounds = Vec::new();
+        for (g, is_left) in left
+            .iter()
+            .map(|g| (g, true))
+            .chain(right.iter().map(|g| (g, false)))
+        {
+            let op = if is_left { g.op.flip() } else { g.op };
+            let mut vals = Vec::new();
+            eval::eval(&g.term, s, self.tab, &mut vals)
+                .map_err(|v| NgError::unsafe_var(Some(v)))?;
+            match vals[..] {
+                [b] => bounds.push((op, b)),
+                [] => return Ok(true),
+                _ => {
+                    return Err(NgError::unsupported(
+                        "a bound of a choice with several values",
+                    ));
+                }
+            }
+        }
         let mut tuples: Vec<Symbol> = Vec::new();
         for e in elems {
             let lit = &e.lit.lit;
@@ -200,28 +268,7 @@ impl Ev<'_> {
                 Ok(())
             })?;
         }
-        if left.is_none() && right.is_none() {
-            return Ok(true);
-        }
         let value = aggregate::value(func, tuples.iter().copied(), self.tab);
-        for (g, is_left) in left
-            .iter()
-            .map(|g| (g, true))
-            .chain(right.iter().map(|g| (g, false)))
-        {
-            let op = if is_left { g.op.flip() } else { g.op };
-            let mut vals = Vec::new();
-            eval::eval(&g.term, s, self.tab, &mut vals)
-                .map_err(|v| NgError::unsafe_var(Some(v)))?;
-            let [b] = vals[..] else {
-                return Err(NgError::unsupported(
-                    "a bound of a choice without one value",
-                ));
-            };
-            if !aggregate::satisfies(op, aggregate::compare(value, b, self.tab)) {
-                return Ok(false);
-            }
-        }
-        Ok(true)
+        Ok(aggregate::guards_hold(value, &bounds, self.tab))
     }
 }

@@ -188,7 +188,7 @@ pub enum Show {
     Term(Term, Vec<BodyElem>),
 }
 
-/// The value an `#external` gives its atom.
+/// The value an `#external` gives its atom (its value term, evaluated).
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum ExternalValue {
     /// `false` (the default) or `release`.
@@ -231,8 +231,9 @@ pub enum Kind {
     },
     /// `#show …`
     Show(Show),
-    /// `#external atom : body. [value]`
-    External(Atom, Vec<BodyElem>, ExternalValue),
+    /// `#external atom : body. [value]` (the value a term: `true`, `free`, `false`,
+    /// `release`; any other value counts as `false`, as in clingo).
+    External(Atom, Vec<BodyElem>, Term),
     /// `#edge (u, v) : body.`
     Edge(Vec<(Term, Term)>, Vec<BodyElem>),
 }

@@ -281,8 +281,17 @@ fn statement(
             if let Some(&v) = vs.iter().find(|&&v| s[v].is_none()) {
                 return Err(NgError::Unsafe(Some(v)));
             }
+            let value = match eval::eval_one(value, s, ev.tab)
+                .map_err(|v| NgError::Unsafe(Some(v)))?
+                .and_then(|v| ev.tab.name(v).filter(|_| ev.tab.args(v).is_empty()))
+                .map(|n| ev.tab.str(n))
+            {
+                Some("true") => ExternalValue::True,
+                Some("free") => ExternalValue::Free,
+                _ => ExternalValue::False,
+            };
             for x in ev.ground_atoms(a, s)? {
-                externals.push((x, *value));
+                externals.push((x, value));
             }
             Ok(())
         }),
