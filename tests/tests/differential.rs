@@ -9,6 +9,9 @@
 //!   `#project`, `#edge`, `#show`, minimize statements and weak constraints in about a
 //!   third of them), grounded by aspire's grounder and solved by aspire's solver
 //!   through `aspire_engine::Control`, the path of the CLI;
+//! - `lpx` (ignored until the grounder's fixes for these classes land): the same
+//!   generator with its extended classes (`LpConfig::extended`), selectable with
+//!   `ASPIRE_DIFF_CLASSES=negated,nested,show`;
 //! - `cr`: the same generator with CR-rules (`r: h :+ b.`), half of them also with an
 //!   objective; checked under the default, cardinality-minimal semantics (the CR
 //!   minimize statements are part of the optimum) and, when there is no other
@@ -20,7 +23,11 @@
 //! For each program the native engine enumerates all answer sets (minimize statements
 //! ignored), enumerates projected answer sets when there is a `#project`, and, with an
 //! objective, finds the optimum with `optN` and `opt` under both strategies (`bb`,
-//! `usc`). The judge (`differential/judge.rs`) compares each run with the reference
+//! `usc`); a non-ground program is also run for its brave and cautious consequences,
+//! projected onto its shown output (`--project=show`), and enumerated once more
+//! without `--verify`'s mode. Every answer set of a non-ground program passes the
+//! non-ground check (`verify::nonground`), which shares nothing with the grounder;
+//! a program it cannot decide is counted in the summary. The judge (`differential/judge.rs`) compares each run with the reference
 //! engine and, for ground programs of at most 16 atoms, brute force (which must agree
 //! with each other first).
 //!
@@ -32,7 +39,7 @@
 //! tool (an ignored test) shrinks such a file to a few statements. The run ends with a summary of the failures grouped by kind.
 //!
 //! `ASPIRE_DIFF_SEEDS=N` sets the number of programs per family (defaults: lp 2000,
-//! cr 1000, ground 4000) and `ASPIRE_DIFF_FIRST_SEED=S` the first seed (default 0).
+//! lpx 1000, cr 1000, ground 4000) and `ASPIRE_DIFF_FIRST_SEED=S` the first seed (default 0).
 //! Run with `cargo test --release -p aspire-tests --test differential`.
 
 #[path = "differential/judge.rs"]
@@ -98,6 +105,8 @@ struct Outcome {
     tasks: Vec<Task>,
     /// Known trouble spots of the program ([`tags`]), for the summary.
     tags: Vec<&'static str>,
+    /// Why the non-ground check could not decide the program, if it could not.
+    undecided: Option<String>,
 }
 
 /// Shapes of `p` that the summary groups failures by: acyclicity edges; externals that
@@ -128,9 +137,12 @@ fn tags(p: &GroundProgram) -> Vec<&'static str> {
     t
 }
 
-/// The tasks a ground program calls for.
-fn tasks_for(p: &GroundProgram) -> Vec<Task> {
+/// The tasks a ground program calls for (`lp`: it came from a non-ground program).
+fn tasks_for(p: &GroundProgram, lp: bool) -> Vec<Task> {
     let mut tasks = vec![Task::Enumerate];
+    if lp {
+        tasks.extend([Task::Plain, Task::Brave, Task::Cautious, Task::ProjectShow]);
+    }
     if p.projections.is_some() {
         tasks.push(Task::Project);
     }
@@ -167,12 +179,17 @@ fn run_case(case: &Case) -> Outcome {
     out.tags = tags(p);
     let w = Witnesses::new(p, symbols);
     out.three_way = w.three_way();
-    out.tasks = tasks_for(p);
+    out.tasks = tasks_for(p, matches!(case.input, Input::Lp { .. }));
     for &task in &out.tasks {
         let run = match &case.input {
             Input::Lp { text, .. } => solve_lp(text, task),
             Input::Ground { program, .. } => solve_ground(program, task),
         };
+        if let Ok(r) = &run
+            && let Some(why) = &r.undecided
+        {
+            out.undecided.get_or_insert_with(|| why.clone());
+        }
         let verdict = run.and_then(|r| w.judge(task, &r));
         if let Err(e) = verdict {
             out.failures.push((task.flags().to_string(), e));
@@ -185,6 +202,8 @@ fn run_case(case: &Case) -> Outcome {
 fn class(msg: &str, tags: &[&str]) -> String {
     let kind = if msg.contains("WITNESSES DISAGREE") {
         "the witnesses disagree"
+    } else if msg.contains("the non-ground check rejects") {
+        "the non-ground check rejects a model"
     } else if msg.contains("is not an answer set") {
         "a reported model is not an answer set"
     } else if msg.contains("MISSING") && msg.contains("EXTRA") {
@@ -205,6 +224,12 @@ fn class(msg: &str, tags: &[&str]) -> String {
         "grounding error"
     } else if msg.contains("did not finish") {
         "timeout"
+    } else if msg.starts_with("consequences") {
+        "wrong brave or cautious consequences"
+    } else if msg.starts_with("projected outputs") || msg.contains("projection") {
+        "wrong projection onto the shown output"
+    } else if msg.contains("non-ground check") {
+        "the non-ground check rejects a model"
     } else {
         "other"
     };
@@ -224,6 +249,8 @@ struct Tally {
     optimised: u64,
     projected: u64,
     cr_subset: u64,
+    /// Programs the non-ground check could not decide, with the reason.
+    undecided: Vec<(String, String)>,
     failed: Vec<String>,
     /// Failure kind → case names.
     classes: BTreeMap<String, Vec<String>>,
@@ -243,6 +270,9 @@ fn run_family(family: &str, cases: impl Iterator<Item = Case>, write_regressions
         t.optimised += u64::from(o.tasks.iter().any(|k| matches!(k, Task::OptN(_))));
         t.projected += u64::from(o.tasks.contains(&Task::Project));
         t.cr_subset += u64::from(o.tasks.contains(&Task::CrSubset));
+        if let Some(why) = &o.undecided {
+            t.undecided.push((case.name.clone(), why.clone()));
+        }
         if o.failures.is_empty() {
             continue;
         }
@@ -265,16 +295,26 @@ fn run_family(family: &str, cases: impl Iterator<Item = Case>, write_regressions
     eprintln!(
         "{family}: {} programs ({} three-way, the others against the reference only), \
          {} solve runs, {} with an objective, {} projected, {} under --cr-mode=subset, \
-         {} failed, in {:.1?}",
+         {} not decided by the non-ground check, {} failed, in {:.1?}",
         t.programs,
         t.three_way,
         t.runs,
         t.optimised,
         t.projected,
         t.cr_subset,
+        t.undecided.len(),
         t.failed.len(),
         start.elapsed()
     );
+    if !t.undecided.is_empty() {
+        eprintln!(
+            "  the non-ground check could not decide {} programs (the ground check judged them):",
+            t.undecided.len()
+        );
+        for (name, why) in t.undecided.iter().take(10) {
+            eprintln!("    {name}: {why}");
+        }
+    }
     for (kind, names) in &t.classes {
         eprintln!("  {kind}: {} programs: {}", names.len(), names.join(", "));
     }
@@ -385,6 +425,33 @@ fn lp_programs() {
         lp_case("lp", seed, &config)
     });
     run_family("lp", cases, write_regressions());
+}
+
+/// Programs with the generator's extended classes (`LpConfig::extended`: conditional
+/// literals with `not` inside, nested terms, show conditions), the shapes where a
+/// grounder goes wrong most easily.
+/// `ASPIRE_DIFF_CLASSES` picks some of them (a comma-separated list of `negated`,
+/// `nested`, `show`; default all).
+#[test]
+#[ignore = "fails until the grounder's fixes land (branch trust-ground): conditional \
+            literals with `not` inside, `_` in negated literals of conditions, nested \
+            `| |x| |`, show conditions under brave/cautious/--project; run with --ignored"]
+fn lp_extended_programs() {
+    let classes = std::env::var("ASPIRE_DIFF_CLASSES").unwrap_or_default();
+    let on = |c: &str| classes.is_empty() || classes.split(',').any(|x| x.trim() == c);
+    let (negated, nested, show) = (on("negated"), on("nested"), on("show"));
+    let cases = seeds(1000).map(move |seed| {
+        let config = LpConfig {
+            domain: if seed % 4 == 3 { 3 } else { 2 },
+            max_rules: 4 + (seed % 5) as usize,
+            negated_conditions: negated,
+            nested_terms: nested,
+            show_conditions: show,
+            ..LpConfig::default()
+        };
+        lp_case("lpx", seed, &config)
+    });
+    run_family("lpx", cases, write_regressions());
 }
 
 /// Programs with CR-rules under both semantics.

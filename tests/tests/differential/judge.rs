@@ -17,7 +17,16 @@
 //! - `optN`: the optimum (priority levels, cost vector, set of optimal models) is equal;
 //! - `opt`: the last model is one of the optimal models, with the optimal cost;
 //! - `--cr-mode=subset`: the models are exactly the answer sets whose true CR-rule
-//!   application atoms are ⊆-minimal (`verify::outcome::subset_minimal`).
+//!   application atoms are ⊆-minimal (`verify::outcome::subset_minimal`);
+//! - brave / cautious: the last reported consequences, as shown symbols, are the union
+//!   / intersection of the answer sets' shown symbols (`verify::show`, which evaluates
+//!   every output condition, negative ones included);
+//! - `--project=show`: one model per distinct shown output, each once;
+//! - the plain enumeration (without `--verify`'s mode, so with other atom numbers):
+//!   the multiset of shown outputs is the answer sets'.
+//!
+//! Before any of that, every answer set a run reported has passed the non-ground
+//! check (`verify::nonground`, run by `native::solve_lp`); its rejections come first.
 //!
 //! Witness results are computed once per program and shared by the tasks.
 
@@ -99,8 +108,65 @@ impl<'p> Witnesses<'p> {
 
     /// Judges the native `run` of `task`: `Ok` or the first disagreement, explained.
     pub fn judge(&self, task: Task, run: &Run) -> Result<(), String> {
-        self.check_models(task, run)?;
+        if let Some(e) = run.nonground.first() {
+            return Err(e.clone());
+        }
+        if !matches!(task, Task::Brave | Task::Cautious | Task::Plain) {
+            self.check_models(task, run)?;
+        }
         match task {
+            Task::Brave | Task::Cautious => {
+                let outputs = self.shown_outputs()?;
+                let expected = match outputs.split_first() {
+                    None => None,
+                    Some((first, rest)) => {
+                        let mut acc = first.clone();
+                        for o in rest {
+                            if task == Task::Brave {
+                                acc.extend(o.iter().cloned());
+                                acc.sort();
+                                acc.dedup();
+                            } else {
+                                acc.retain(|x| o.contains(x));
+                            }
+                        }
+                        Some(acc)
+                    }
+                };
+                let found = run.shown.last().cloned();
+                if found != expected {
+                    return Err(format!(
+                        "consequences: expected {expected:?}, found {found:?}"
+                    ));
+                }
+                Ok(())
+            }
+            Task::ProjectShow => {
+                let mut expected = self.shown_outputs()?;
+                expected.dedup();
+                let mut found = run.shown.clone();
+                found.sort();
+                if let Some(w) = found.windows(2).find(|w| w[0] == w[1]) {
+                    return Err(format!("the projection {:?} is reported twice", w[0]));
+                }
+                if found != expected {
+                    return Err(format!(
+                        "projected outputs: expected {expected:?}, found {found:?}"
+                    ));
+                }
+                Ok(())
+            }
+            Task::Plain => {
+                let expected = self.shown_outputs()?;
+                let mut found = run.shown.clone();
+                found.sort();
+                if found != expected {
+                    return Err(format!(
+                        "without --verify's mode the outputs differ: expected {expected:?}, found {found:?}"
+                    ));
+                }
+                Ok(())
+            }
             Task::Enumerate => {
                 let found = self.distinct(run.models.iter().map(|m| m.atoms.clone()))?;
                 self.same_sets(self.answer_sets(false)?, &found)
@@ -175,6 +241,17 @@ impl<'p> Witnesses<'p> {
                 }
             }
         }
+    }
+
+    /// The shown output of every answer set (printed, sorted), sorted, with repeats.
+    fn shown_outputs(&self) -> Result<Vec<Vec<String>>, String> {
+        let mut v: Vec<Vec<String>> = self
+            .answer_sets(false)?
+            .iter()
+            .map(|a| aspire_verify::show::shown_strings(self.p, self.symbols, a))
+            .collect();
+        v.sort();
+        Ok(v)
     }
 
     /// Every reported model is an answer set with the costs the program gives it.

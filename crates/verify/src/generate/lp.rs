@@ -427,6 +427,9 @@ impl Gen {
     }
 
     fn rule(&mut self) -> String {
+        if self.negated_conditions && self.rng.chance(15) {
+            return self.negated_loop();
+        }
         let vars = self.vars();
         match self.rng.below(100) {
             0..=24 => {

@@ -50,6 +50,37 @@ impl Gen {
         }
     }
 
+    /// Two rules with a loop through a conditional literal with `not` inside: the
+    /// head of the first is the body of the second, whose head is under the `not`
+    /// (`s :- not p(Z) : dom(Z). p(1) :- s.`), the shape that a grounder reading the
+    /// conditional literal once, before its atoms are known, gets wrong.
+    pub(super) fn negated_loop(&mut self) -> String {
+        self.feature("negated-condition");
+        self.feature("conditional-literal");
+        let x = self.constant();
+        let body = if self.rng.chance(50) {
+            " :- dom(X)"
+        } else {
+            ""
+        };
+        match self.rng.below(6) {
+            0 => format!("s :- not p(Z) : dom(Z), Z != {x}. p({x}) :- s."),
+            1 => format!(
+                "s :- not p({x}) : t. p({x}) :- s{}.",
+                if body.is_empty() { "" } else { ", t" }
+            ),
+            2 => format!("t :- not not q({x}) : s. q({x}) :- t. {{ s }}{body}."),
+            3 => format!("q({x}) :- p(Z) : dom(Z), not r(Z,{x}). r({x},{x}) :- q({x})."),
+            4 => {
+                self.feature("anonymous-variable");
+                format!("s :- not r(_,Z) : p(Z). r({x},{x}) :- s. {{ p({x}) }}{body}.")
+            }
+            _ => {
+                format!("v(f({x})) :- #count {{ Z : dom(Z), not q(Z) }} >= 1. q({x}) :- v(f({x})).")
+            }
+        }
+    }
+
     /// An element of a disjunctive or choice head whose condition has `not`.
     pub(super) fn negated_head_element(&mut self) -> String {
         self.feature("negated-condition");
