@@ -52,6 +52,7 @@ pub mod formula;
 pub mod instances;
 pub mod ir;
 pub mod least;
+pub mod lower;
 pub mod model;
 pub mod order;
 pub mod output;
