@@ -49,7 +49,11 @@ pub fn value(
     tuples: impl IntoIterator<Item = Symbol>,
     tab: &SymbolTable,
 ) -> Value {
-    let weights = tuples.into_iter().map(|t| weight(tab, t));
+    let tuples = tuples.into_iter();
+    if func == AggregateFunction::Count {
+        return Value::Int(tuples.count() as i64);
+    }
+    let weights = tuples.map(|t| weight(tab, t));
     match func {
         AggregateFunction::Count => Value::Int(weights.count() as i64),
         AggregateFunction::Sum => Value::Int(

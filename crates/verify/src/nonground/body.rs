@@ -107,16 +107,21 @@ impl Ev<'_> {
         if let Some(i) = open().find(|&i| binds_by_eq(&body[i])) {
             return Ok(Some(i));
         }
-        let positive = |e: &BodyElem| {
-            matches!(
-                e,
-                BodyElem::Lit(Lit {
-                    sign: Sign::Pos,
-                    kind: LitKind::Atom(_)
-                })
-            )
+        // A positive atom whose arguments can all be matched, the one with the most
+        // bound arguments first (its candidates are looked up by one of them).
+        let positive = |e: &BodyElem| match e {
+            BodyElem::Lit(Lit {
+                sign: Sign::Pos,
+                kind: LitKind::Atom(a),
+            }) if a.args.iter().all(|t| eval::bindable(t, s)) => {
+                Some(a.args.iter().filter(|t| !has_unbound(t, s)).count())
+            }
+            _ => None,
         };
-        if let Some(i) = open().find(|&i| positive(&body[i])) {
+        let best = open()
+            .filter_map(|i| positive(&body[i]).map(|bound| (bound, i)))
+            .max_by_key(|&(bound, i)| (bound, std::cmp::Reverse(i)));
+        if let Some((_, i)) = best {
             return Ok(Some(i));
         }
         if let Some(i) =
@@ -194,12 +199,28 @@ impl Ev<'_> {
         }
     }
 
-    /// A positive atom: one branch per true atom it matches.
+    /// A positive atom: one branch per true atom it matches. When an argument is bound
+    /// to one value, only the atoms with that value there are tried.
     fn match_atom(&mut self, a: &Atom, s: &mut Subst) -> Result<Vec<Branch>, NgError> {
         let mut out = Vec::new();
         let m = self.m;
+        let pred = (a.name, a.args.len(), a.negated);
+        let mut keyed = None;
+        for (pos, t) in a.args.iter().enumerate() {
+            if !has_unbound(t, s)
+                && let Some(v) =
+                    eval::eval_one(t, s, self.tab).map_err(|v| NgError::unsafe_var(Some(v)))?
+            {
+                keyed = Some(m.with_arg(pred, pos, v, self.tab));
+                break;
+            }
+        }
+        let candidates: &[Symbol] = match &keyed {
+            Some(v) => v,
+            None => m.of(pred),
+        };
         let mut trail = Vec::new();
-        for &x in m.of((a.name, a.args.len(), a.negated)) {
+        for &x in candidates {
             let ok = self.match_args(&a.args, x, s, &mut trail);
             let binds = trail.iter().map(|&v| (v, s[v].unwrap_or(x))).collect();
             undo(s, &mut trail, 0);
@@ -345,6 +366,7 @@ impl Ev<'_> {
     /// disjunction of those conditions' reduct formulas.
     pub fn tuples(&mut self, a: &Agg, s: &mut Subst) -> Result<Vec<(Symbol, F)>, NgError> {
         let mut found: Vec<(Symbol, Vec<F>)> = Vec::new();
+        let mut index: aspire_base::HashMap<Symbol, usize> = aspire_base::HashMap::default();
         for e in &a.elems {
             self.solve(&e.cond, s, &mut |ev, s, parts| {
                 let keys = match &e.lit {
@@ -357,9 +379,12 @@ impl Ev<'_> {
                 };
                 for k in keys {
                     let f = F::and(parts.iter().cloned());
-                    match found.iter_mut().find(|(t, _)| *t == k) {
-                        Some((_, fs)) => fs.push(f),
-                        None => found.push((k, vec![f])),
+                    match index.get(&k) {
+                        Some(&i) => found[i].1.push(f),
+                        None => {
+                            index.insert(k, found.len());
+                            found.push((k, vec![f]));
+                        }
                     }
                 }
                 Ok(())

@@ -34,7 +34,7 @@ use aspire_program::{Symbol, SymbolTable};
 use aspire_syntax::ast::{AggregateFunction, CmpOp};
 
 /// A formula over the atoms of M (their indices in `Model`).
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub enum F {
     /// Always true.
     True,
@@ -54,7 +54,7 @@ pub enum F {
 
 /// An aggregate over Y: holds iff the aggregate of the tuples whose formula holds
 /// satisfies the guards.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct AggF {
     /// The function.
     pub func: AggregateFunction,

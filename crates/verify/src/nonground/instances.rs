@@ -32,6 +32,7 @@ use super::formula::F;
 use super::ir::{CondLit, Guard, Head, HeadElem, Lit, LitKind};
 use super::unpool::combinations;
 use super::{NgError, aggregate};
+use aspire_base::HashSet;
 use aspire_program::Symbol;
 use aspire_syntax::ast::{AggregateFunction, Sign};
 
@@ -143,9 +144,10 @@ impl Ev<'_> {
                 continue;
             }
             let mut live: Vec<(F, u32)> = Vec::new();
+            let mut seen: HashSet<(F, u32)> = HashSet::default();
             for (c, a) in combo {
                 if let Alt::Atom(Some(i)) = a
-                    && !live.contains(&(c.clone(), i))
+                    && seen.insert((c.clone(), i))
                 {
                     live.push((c, i));
                 }
@@ -235,6 +237,7 @@ impl Ev<'_> {
             }
         }
         let mut tuples: Vec<Symbol> = Vec::new();
+        let mut seen: HashSet<Symbol> = HashSet::default();
         for e in elems {
             let lit = &e.lit.lit;
             let (LitKind::Atom(a), Sign::Pos) = (&lit.kind, lit.sign) else {
@@ -260,7 +263,7 @@ impl Ev<'_> {
                             .collect(),
                     };
                     for k in keys {
-                        if !tuples.contains(&k) {
+                        if seen.insert(k) {
                             tuples.push(k);
                         }
                     }

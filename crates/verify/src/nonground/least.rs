@@ -8,9 +8,12 @@
 //! model is M itself; the atoms of M it misses are unfounded.
 //!
 //! The fixpoint is computed by a worklist: a rule is evaluated again only when an atom
-//! its body mentions became true, so the work is the sum of the rules' sizes times the
-//! number of times each of their atoms turns true (once).
+//! its body mentions became true. Rules whose bodies have an aggregate are *heavy*
+//! (evaluating one counts all its tuples) and wait in a second list until the light
+//! ones are done: `n :- n = #count{ X : r(X) }` over a recursive `r` is then evaluated
+//! once `r` is complete, not once per atom of `r`.
 
+use super::formula::F;
 use super::instances::{GHead, GRule};
 use aspire_program::SymbolTable;
 
@@ -26,7 +29,9 @@ pub fn least_model(rules: &[GRule], n: usize, tab: &SymbolTable) -> Vec<bool> {
     let mut y = vec![false; n];
     let mut watch: Vec<Vec<usize>> = vec![Vec::new(); n];
     let mut queued = vec![true; rules.len()];
-    let mut queue: Vec<usize> = (0..rules.len()).rev().collect();
+    let heavy: Vec<bool> = rules.iter().map(|r| has_aggregate(&r.body)).collect();
+    let mut light_queue: Vec<usize> = (0..rules.len()).rev().filter(|&k| !heavy[k]).collect();
+    let mut heavy_queue: Vec<usize> = (0..rules.len()).rev().filter(|&k| heavy[k]).collect();
     for (k, r) in rules.iter().enumerate() {
         let mut atoms = Vec::new();
         r.body.atoms(&mut atoms);
@@ -36,7 +41,7 @@ pub fn least_model(rules: &[GRule], n: usize, tab: &SymbolTable) -> Vec<bool> {
             watch[a as usize].push(k);
         }
     }
-    while let Some(k) = queue.pop() {
+    while let Some(k) = light_queue.pop().or_else(|| heavy_queue.pop()) {
         queued[k] = false;
         let r = &rules[k];
         let GHead::Atoms(heads) = &r.head else {
@@ -51,7 +56,11 @@ pub fn least_model(rules: &[GRule], n: usize, tab: &SymbolTable) -> Vec<bool> {
                 for &j in &watch[h as usize] {
                     if !queued[j] {
                         queued[j] = true;
-                        queue.push(j);
+                        if heavy[j] {
+                            heavy_queue.push(j);
+                        } else {
+                            light_queue.push(j);
+                        }
                     }
                 }
             }
@@ -60,10 +69,19 @@ pub fn least_model(rules: &[GRule], n: usize, tab: &SymbolTable) -> Vec<bool> {
     y
 }
 
+/// Whether a formula has an aggregate.
+fn has_aggregate(f: &F) -> bool {
+    match f {
+        F::Agg(_) => true,
+        F::And(v) | F::Or(v) => v.iter().any(has_aggregate),
+        F::Imp(a, b) => has_aggregate(a) || has_aggregate(b),
+        F::True | F::False | F::Atom(_) => false,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::nonground::formula::F;
 
     #[test]
     fn chains_and_stops_at_the_least_model() {

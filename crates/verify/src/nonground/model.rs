@@ -9,9 +9,14 @@
 //! Each atom of M gets an index, the variable `y_i` of the candidate smaller model Y in
 //! the reduct (see `formula`). Atoms are kept in the order given, so that everything
 //! derived from M is deterministic.
+//!
+//! The join looks up the true atoms of a predicate with a given value at one argument
+//! position ([`Model::with_arg`]); each such index is built the first time it is
+//! asked for, so a check pays only for the positions its rules bind.
 
 use aspire_base::{HashMap, HashSet, StrId};
 use aspire_program::{Symbol, SymbolRef, SymbolTable};
+use std::cell::RefCell;
 
 /// A predicate: name, arity, classical negation.
 pub type Pred = (StrId, usize, bool);
@@ -22,6 +27,8 @@ pub struct Model {
     atoms: Vec<Symbol>,
     index: HashMap<Symbol, u32>,
     by_pred: HashMap<Pred, Vec<Symbol>>,
+    /// The atoms of a predicate by the value at one argument position, built on demand.
+    by_arg: RefCell<HashMap<(Pred, usize), HashMap<Symbol, Vec<Symbol>>>>,
     /// The names `n` of the CR-rule application atoms `#appl(n)` that are true.
     pub applied: HashSet<Symbol>,
 }
@@ -95,5 +102,20 @@ impl Model {
     /// The true atoms of a predicate.
     pub fn of(&self, p: Pred) -> &[Symbol] {
         self.by_pred.get(&p).map_or(&[], Vec::as_slice)
+    }
+
+    /// The true atoms of predicate `p` whose argument at `pos` is `value`.
+    pub fn with_arg(&self, p: Pred, pos: usize, value: Symbol, tab: &SymbolTable) -> Vec<Symbol> {
+        let mut idx = self.by_arg.borrow_mut();
+        let by_value = idx.entry((p, pos)).or_insert_with(|| {
+            let mut m: HashMap<Symbol, Vec<Symbol>> = HashMap::default();
+            for &a in self.of(p) {
+                if let Some(&x) = tab.args(a).get(pos) {
+                    m.entry(x).or_default().push(a);
+                }
+            }
+            m
+        });
+        by_value.get(&value).cloned().unwrap_or_default()
     }
 }
