@@ -252,6 +252,9 @@ pub fn clingo(args: &Args, start: Instant) -> ExitCode {
     if args.text {
         return gringo_output(args, &mut ctl);
     }
+    if args.verify {
+        ctl.keep_programs();
+    }
     if ctl.incmode() {
         return crate::incmode::run(args, &mut ctl, &mut printer, start);
     }

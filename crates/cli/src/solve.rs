@@ -231,8 +231,13 @@ pub(crate) fn solve_and_print(
     }
     if let Some(v) = &verifier {
         eout!(
-            "*** Info : (aspire): --verify: {} models checked",
-            v.checked
+            "*** Info : (aspire): --verify: {} models checked{}",
+            v.checked,
+            if v.nonground_on() {
+                " (ground and non-ground)"
+            } else {
+                ""
+            }
         );
     }
     let interrupt = interrupt_of(&summary);
