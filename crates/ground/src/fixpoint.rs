@@ -42,6 +42,9 @@ pub struct Component {
     /// this unit or a later unit of its negative component (`not a` over them reserves
     /// `a` and stays unless `a` is a fact).
     pub preds: Vec<PredId>,
+    /// The predicates with heads in a later unit of its negative component: still
+    /// incomplete when this unit reaches its fixpoint.
+    pub later: Vec<PredId>,
     /// The rules, in input order.
     pub rules: Vec<usize>,
     /// Per rule (parallel to `rules`, or empty): the predicates of `preds` that it reads
@@ -135,6 +138,13 @@ pub fn component(ctx: &mut Ctx<'_>, comp: &Component, rules: &[ir::Rule], open: 
             local.push(rule.clone());
         } else {
             let snapshot = open.clone();
+            let late_open: Vec<PredId> = comp
+                .later
+                .iter()
+                .copied()
+                .filter(|p| snapshot[p.raw() as usize])
+                .collect();
+            let first = recs.len();
             let mut tables = Tables {
                 preds: ctx.preds,
                 domains: ctx.domains,
@@ -148,6 +158,9 @@ pub fn component(ctx: &mut Ctx<'_>, comp: &Component, rules: &[ir::Rule], open: 
                     "unsupported: a recursive aggregate whose global variables are bound \
                      only by other aggregates",
                 ));
+            }
+            for r in &mut recs[first..] {
+                r.late_open.clone_from(&late_open);
             }
         }
         set_open(open, closed, true);

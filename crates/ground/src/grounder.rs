@@ -518,6 +518,7 @@ impl Grounder {
         }
         let last = Component {
             preds: Vec::new(),
+            later: Vec::new(),
             rules: headless,
             closed: Vec::new(),
         };

@@ -199,16 +199,15 @@ pub fn components(rules: &[ir::Rule], symbols: &SymbolTable) -> (Vec<Component>,
         // A unit opens its own predicates and those of the later units, in the order
         // of their first occurrence over `unit_preds[k..]`; built from the last unit
         // backwards (a negative component can have hundreds of units).
-        let mut opened: Vec<Vec<PredId>> = vec![Vec::new(); units.len()];
+        let mut opened: Vec<(Vec<PredId>, Vec<PredId>)> = vec![Default::default(); units.len()];
         let mut later: Vec<PredId> = Vec::new();
         for k in (0..units.len()).rev() {
             let own = &unit_preds[k];
             let mut preds = own.clone();
             preds.extend(later.iter().copied().filter(|p| !own.contains(p)));
-            later.clone_from(&preds);
-            opened[k] = preds;
+            opened[k] = (preds.clone(), std::mem::replace(&mut later, preds));
         }
-        for ((k, u), preds) in units.iter().enumerate().zip(opened) {
+        for ((k, u), (preds, later)) in units.iter().enumerate().zip(opened) {
             // A node reads an open predicate as complete when none of its occurrences
             // over it is recursive (defined in this unit or a later one).
             let mut unit_rules: Vec<(usize, Vec<PredId>)> = Vec::new();
@@ -240,6 +239,7 @@ pub fn components(rules: &[ir::Rule], symbols: &SymbolTable) -> (Vec<Component>,
             let (rules, closed) = unit_rules.into_iter().unzip();
             out.push(Component {
                 preds,
+                later,
                 rules,
                 closed,
             });

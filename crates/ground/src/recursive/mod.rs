@@ -137,6 +137,12 @@ pub struct Rec {
     pub kind: RecKind,
     /// Its global variables (the key of an instance).
     pub key_vars: Vec<VarId>,
+    /// The predicates that are still incomplete when the construct's unit reaches its
+    /// fixpoint: those of later units of its negative component that its rule reads as
+    /// recursive. The literal part of a conditional literal is decided at the fixpoint,
+    /// and `not a` over such a predicate must keep its literal (and reserve `a`) rather
+    /// than read the missing `a` as false.
+    pub late_open: Vec<PredId>,
     nvars: usize,
     dom: PredId,
     val: Option<PredId>,
@@ -163,6 +169,7 @@ impl Rec {
         Rec {
             kind,
             key_vars,
+            late_open: Vec::new(),
             nvars,
             dom,
             val,
@@ -412,6 +419,7 @@ pub fn finish(
         let Rec {
             kind,
             key_vars,
+            late_open,
             nvars,
             val,
             insts,
@@ -478,11 +486,16 @@ pub fn finish(
                         start.insert(v);
                     }
                     let inner = crate::safety::bound_from(&c.cond, &start);
-                    let closed = vec![false; domains.len()];
+                    // The unit's own predicates are complete now; those of later units
+                    // are not (`not p` over them stays a literal).
+                    let mut open = vec![false; domains.len()];
+                    for p in late_open.iter() {
+                        open[p.raw() as usize] = true;
+                    }
                     let mut pc = PlanCtx {
                         domains,
                         slot_sizes: &[],
-                        open: &closed,
+                        open: &open,
                     };
                     let Some(lit_plan) = crate::plan::literal_plan(c, &inner, &mut pc) else {
                         continue;
