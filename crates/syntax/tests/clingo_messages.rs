@@ -347,6 +347,17 @@ const CLINGO: &[(&str, &str)] = &[
         "a :- (",
         "2:1-2: error: syntax error, unexpected EOF, expecting )",
     ),
+    // Between bars stands one term per alternative; a `|` where a term is due opens a
+    // nested absolute value.
+    (
+        "p(|1,2|).",
+        "1:5-6: error: syntax error, unexpected \",\", expecting ; or |",
+    ),
+    ("p(||).", "1:5-6: error: syntax error, unexpected )"),
+    (
+        "p(|1||).",
+        "1:6-7: error: syntax error, unexpected |, expecting ) or ;",
+    ),
     (
         "a :- X = 3 $ 4.",
         "1:12-13: error: lexer error, unexpected $",

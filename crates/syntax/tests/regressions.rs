@@ -149,3 +149,21 @@ fn clingo_forms_parse_and_round_trip() {
         round_trip(form);
     }
 }
+
+/// Nested absolute values: a `|` where a term is due opens another one (clingo has no
+/// empty `||` and no tuple between bars), so `||1||` is `|(|1|)|`; it once closed the
+/// outer term.
+#[test]
+fn nested_absolute_values() {
+    assert_eq!(round_trip("p(||1||)."), "p(||1||).\n");
+    assert_eq!(round_trip("p(| |1| |)."), "p(||1||).\n");
+    assert_eq!(round_trip("p(|||-3|||)."), "p(|||-3|||).\n");
+    assert_eq!(round_trip("p(|-|2||)."), "p(|-|2||).\n");
+    assert_eq!(round_trip("p(|1+|2||)."), "p(|1 + |2||).\n");
+    assert_eq!(round_trip("p(|f(|1|)|)."), "p(|f(|1|)|).\n");
+    assert_eq!(round_trip("p(|1;|2||)."), "p((|1|;||2||)).\n");
+    assert_eq!(
+        round_trip("p(X) :- X = ||-2|-|3||."),
+        "p(X) :- X = ||-2| - |3||.\n"
+    );
+}

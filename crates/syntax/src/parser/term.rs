@@ -7,7 +7,7 @@
 //! unary   ::= '-' unary | '~' unary | primary
 //! primary ::= NUMBER | STRING | #inf | #sup | VARIABLE | '_'
 //!           | IDENT [ '(' args ')' ] | '@' IDENT [ '(' args ')' ]
-//!           | '(' args ')' | '|' args '|'
+//!           | '(' args ')' | '|' term (';' term)* '|'
 //! args    ::= alt (';' alt)*                  alt ::= [ term (',' term)* [','] ]
 //! ```
 //! Unary minus binds tighter than `**`, so `-2**2` is `(-2)**2 = 4`, as in clingo; a
@@ -217,31 +217,51 @@ impl<'a> Parser<'a> {
             }
             TokenKind::Bar => {
                 self.bump();
-                let alts = self.args(TokenKind::Bar, false)?;
-                let span = self.span_from(t.span);
-                // `|a;b|` is the pool of `|a|` and `|b|`.
-                let mut terms: Vec<Term> = alts
-                    .into_iter()
-                    .map(|alt| {
-                        let inner = alt_to_term(span, alt);
-                        Term {
-                            span,
-                            kind: TermKind::Unary(UnOp::Abs, Box::new(inner)),
-                        }
-                    })
-                    .collect();
-                if terms.len() == 1 {
-                    return Ok(terms.pop().expect("one alternative"));
-                }
-                return Ok(Term {
-                    span,
-                    kind: TermKind::Pool(terms),
-                });
+                return self.absolute_rest(t.span);
             }
             _ => return Err(self.unexpected(None)),
         };
         self.bump();
         Ok(Term { span: t.span, kind })
+    }
+
+    /// After an opening `|` (at `start`): `t1; …; tn |`, the absolute value of one term
+    /// per alternative (`|a;b|` is the pool of `|a|` and `|b|`). There is no empty `||`
+    /// and no tuple without parentheses, so a `|` where a term is due opens a nested
+    /// absolute value: `||1||` is `|(|1|)|`, as in clingo.
+    fn absolute_rest(&mut self, start: Span) -> PResult<Term> {
+        let mut inner = Vec::new();
+        loop {
+            if !self.at_term_start() {
+                return Err(self.unexpected(None));
+            }
+            inner.push(self.term()?);
+            match self.kind() {
+                TokenKind::Semicolon => {
+                    self.bump();
+                }
+                TokenKind::Bar => {
+                    self.bump();
+                    break;
+                }
+                _ => return Err(self.unexpected(Some("; or |"))),
+            }
+        }
+        let span = self.span_from(start);
+        let mut terms: Vec<Term> = inner
+            .into_iter()
+            .map(|t| Term {
+                span,
+                kind: TermKind::Unary(UnOp::Abs, Box::new(t)),
+            })
+            .collect();
+        if terms.len() == 1 {
+            return Ok(terms.pop().expect("one alternative"));
+        }
+        Ok(Term {
+            span,
+            kind: TermKind::Pool(terms),
+        })
     }
 
     /// After a function name: an optional argument list. `f(A;B)` becomes a pool.
