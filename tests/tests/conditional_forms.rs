@@ -27,127 +27,7 @@
 
 mod oracle;
 
-use oracle::{F, Outcome, aspire_outcome, clingo_batch, scratch, stable_models};
-
-/// A default-negation sign.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Sign {
-    Pos,
-    Not,
-    NotNot,
-}
-
-/// A literal over a named atom.
-#[derive(Clone, Copy, Debug)]
-struct Lit(Sign, &'static str);
-
-/// A program written twice: as clingo text and as the formula it means.
-#[derive(Default)]
-struct Program {
-    text: String,
-    names: Vec<String>,
-    rules: Vec<F>,
-    /// `#show` statements: `(term, condition)`; empty shows every atom.
-    shows: Vec<(String, F)>,
-    /// Weak constraints `(body, weight)` at one priority.
-    weak: Vec<(F, i64)>,
-}
-
-impl Program {
-    fn atom(&mut self, name: &str) -> F {
-        let i = match self.names.iter().position(|n| n == name) {
-            Some(i) => i,
-            None => {
-                self.names.push(name.to_string());
-                self.names.len() - 1
-            }
-        };
-        F::Atom(i as u8)
-    }
-
-    fn lit(&mut self, l: Lit) -> F {
-        let a = self.atom(l.1);
-        match l.0 {
-            Sign::Pos => a,
-            Sign::Not => F::not(a),
-            Sign::NotNot => F::not(F::not(a)),
-        }
-    }
-
-    fn conj(&mut self, c: &[Lit]) -> F {
-        F::And(c.iter().map(|&l| self.lit(l)).collect())
-    }
-
-    fn say(&mut self, text: &str) {
-        self.text.push_str(text);
-        self.text.push(' ');
-    }
-
-    fn rule(&mut self, text: &str, f: F) {
-        self.say(text);
-        self.rules.push(f);
-    }
-
-    /// The oracle's outcome: the stable models, shown, with their optimum when the
-    /// program has weak constraints.
-    fn oracle(&self, optimise: bool) -> Outcome {
-        let all = F::And(self.rules.clone());
-        let models = stable_models(&all, self.names.len());
-        let shown = |x: u32| -> Vec<String> {
-            if self.shows.is_empty() {
-                (0..self.names.len())
-                    .filter(|&i| x & (1 << i) != 0)
-                    .map(|i| self.names[i].clone())
-                    .collect()
-            } else {
-                let mut s: Vec<String> = self
-                    .shows
-                    .iter()
-                    .filter(|(_, c)| c.sat(x))
-                    .map(|(t, _)| t.clone())
-                    .collect();
-                s.sort();
-                s.dedup();
-                s
-            }
-        };
-        if !optimise {
-            return Outcome::models(models.into_iter().map(shown).collect());
-        }
-        let cost = |x: u32| -> i64 {
-            self.weak
-                .iter()
-                .filter(|(b, _)| b.sat(x))
-                .map(|(_, w)| w)
-                .sum()
-        };
-        let Some(best) = models.iter().map(|&x| cost(x)).min() else {
-            return Outcome::Optimal(Vec::new(), Vec::new());
-        };
-        let Outcome::Models(ms) = Outcome::models(
-            models
-                .into_iter()
-                .filter(|&x| cost(x) == best)
-                .map(shown)
-                .collect(),
-        ) else {
-            unreachable!("models() gives models")
-        };
-        Outcome::Optimal(vec![best], ms)
-    }
-}
-
-fn text(l: Lit) -> String {
-    match l.0 {
-        Sign::Pos => l.1.to_string(),
-        Sign::Not => format!("not {}", l.1),
-        Sign::NotNot => format!("not not {}", l.1),
-    }
-}
-
-fn conj_text(c: &[Lit]) -> String {
-    c.iter().map(|&l| text(l)).collect::<Vec<_>>().join(", ")
-}
+use oracle::{F, Lit, Mode, Program, Sign, check_all, conj_text, text};
 
 /// The places a literal `l` and a condition `c` can stand in; each defines `q` (or
 /// constrains it) and names the atoms it uses.
@@ -293,6 +173,7 @@ fn place(p: &mut Program, place: &str, l: Lit, c: &[Lit]) -> bool {
             p.shows.push(("q".into(), q.clone()));
             let pa = p.atom("p");
             p.shows.push(("p".into(), pa));
+            p.hide_atoms = true;
         }
         "weak" => {
             let (lf, cf) = (p.lit(l), p.conj(c));
@@ -369,60 +250,6 @@ fn conditions() -> Vec<Vec<Lit>> {
     ]
 }
 
-/// Runs every case through aspire and the two referees; panics with the first
-/// disagreements.
-fn check_all(test: &str, cases: Vec<(Program, bool)>) {
-    let dir = scratch(test);
-    let args = |opt: bool| if opt { "0 --opt-mode=optN" } else { "0" };
-    let mut failures = Vec::new();
-    let mut got_all = Vec::with_capacity(cases.len());
-    for (i, (p, opt)) in cases.iter().enumerate() {
-        let got = aspire_outcome(&dir, &format!("c{i}"), &p.text, args(*opt));
-        let want = p.oracle(*opt);
-        if got != want {
-            failures.push(format!(
-                "{}\n  formula: {want:?}\n  aspire:  {got:?}",
-                p.text
-            ));
-        }
-        got_all.push(got);
-    }
-    let batch: Vec<(String, Vec<String>)> = cases
-        .iter()
-        .map(|(p, opt)| {
-            let a: Vec<String> = args(*opt)
-                .split_whitespace()
-                .skip(1)
-                .map(str::to_string)
-                .collect();
-            (p.text.clone(), a)
-        })
-        .collect();
-    match clingo_batch(&batch) {
-        None => eprintln!("{test}: skipped the clingo comparison: python3 has no clingo module"),
-        Some(clingo) => {
-            for ((p, _), (want, got)) in cases.iter().zip(clingo.iter().zip(&got_all)) {
-                if want != got {
-                    failures.push(format!("{}\n  clingo: {want:?}\n  aspire: {got:?}", p.text));
-                }
-            }
-        }
-    }
-    let _ = std::fs::remove_dir_all(&dir);
-    assert!(
-        failures.is_empty(),
-        "{} of {} cases disagree; the first:\n{}",
-        failures.len(),
-        cases.len(),
-        failures
-            .iter()
-            .take(8)
-            .cloned()
-            .collect::<Vec<_>>()
-            .join("\n")
-    );
-}
-
 #[test]
 fn negation_in_conditions_and_conditional_literals() {
     use Sign::*;
@@ -436,7 +263,7 @@ fn negation_in_conditions_and_conditional_literals() {
                         background(&mut p, bg);
                         let opt = place(&mut p, pl, Lit(sign, "p"), &c);
                         recursion(&mut p, rec);
-                        cases.push((p, opt));
+                        cases.push((p, if opt { Mode::OptN } else { Mode::Models }));
                     }
                 }
             }
@@ -575,7 +402,7 @@ fn negation_in_conditional_literals_with_variables() {
         for sign in [Sign::Pos, Sign::Not, Sign::NotNot] {
             for rec in 0..4 {
                 for bg in 0..2 {
-                    cases.push((var_case(shape, sign, rec, bg), false));
+                    cases.push((var_case(shape, sign, rec, bg), Mode::Models));
                 }
             }
         }

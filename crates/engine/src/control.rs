@@ -99,7 +99,7 @@ pub struct Control {
     loader: Loader,
     /// Index into `loader.loaded` of the first text not yet handed to the grounder.
     added: usize,
-    grounder: Grounder,
+    pub(crate) grounder: Grounder,
     consts_defined: bool,
     /// Every statement grounded so far (all steps).
     pub(crate) program: GroundProgram,

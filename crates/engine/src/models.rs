@@ -5,8 +5,8 @@
 //! conditions), so everything a caller prints or decodes goes through the output table.
 
 use crate::control::Control;
-use aspire_base::HashSet;
-use aspire_program::{Atom, Symbol};
+use aspire_base::{HashMap, HashSet};
+use aspire_program::{Atom, GroundProgram, Output, Symbol};
 use aspire_solve::Model;
 
 impl Control {
@@ -64,9 +64,20 @@ impl Control {
             .collect()
     }
 
-    /// The atoms that are shown on their own (`#show p/n.` or shown by default): the
-    /// output entries whose condition is one positive atom.
-    pub fn shown_atoms(&self) -> Vec<Atom> {
+    /// One atom per shown symbol that is not always shown: true in a model exactly when
+    /// the symbol is shown. Brave and cautious consequences and projection onto the
+    /// shown symbols are computed over these atoms, so each must stand for its symbol's
+    /// whole condition: where that is one positive atom (`#show p/1.`, an atom shown by
+    /// default) it is that atom; where it is anything else (`#show x : not r.`, a
+    /// conjunction, several `#show x : …` statements) the symbol gets an auxiliary atom
+    /// `s :- c1.  …  s :- cn.` and its output entries become the one entry `x : s`
+    /// (clingo's grounder does the same). Symbols with an empty condition (facts, `#show
+    /// x.`) are always shown and need no atom.
+    ///
+    /// The auxiliary atoms are numbered after every atom of the program and of the
+    /// grounder, which numbers later steps above them.
+    pub fn shown_atoms(&mut self) -> Vec<Atom> {
+        self.single_show_conditions();
         let mut v: Vec<Atom> = self
             .program
             .outputs
@@ -79,6 +90,62 @@ impl Control {
         v.sort();
         v.dedup();
         v
+    }
+
+    /// Rewrites the output table so that each symbol has one entry whose condition is
+    /// empty or one positive atom (see [`Control::shown_atoms`]).
+    fn single_show_conditions(&mut self) {
+        let outputs = &self.program.outputs;
+        // The entries of each symbol, symbols in first-occurrence order.
+        let mut index: HashMap<Symbol, usize> = HashMap::default();
+        let mut groups: Vec<(Symbol, Vec<usize>)> = Vec::new();
+        for (i, o) in outputs.iter().enumerate() {
+            let g = *index.entry(o.symbol).or_insert_with(|| {
+                groups.push((o.symbol, Vec::new()));
+                groups.len() - 1
+            });
+            groups[g].1.push(i);
+        }
+        let single = |i: usize| matches!(outputs[i].condition.as_slice(), [l] if l.is_positive());
+        let needs_aux = |entries: &[usize]| {
+            !entries.iter().any(|&i| outputs[i].condition.is_empty())
+                && !matches!(entries, [i] if single(*i))
+        };
+        if !groups.iter().any(|(_, e)| needs_aux(e)) {
+            return;
+        }
+        let mut extra = GroundProgram::new();
+        extra.atom_count = self
+            .program
+            .atom_count
+            .max(self.pending.atom_count)
+            .max(self.grounder.atom_count());
+        let mut rewritten: Vec<Output> = Vec::with_capacity(groups.len());
+        for (symbol, entries) in &groups {
+            let always = entries.iter().any(|&i| outputs[i].condition.is_empty());
+            if always {
+                rewritten.push(Output {
+                    symbol: *symbol,
+                    condition: Vec::new(),
+                });
+            } else if needs_aux(entries) {
+                let s = extra.new_atom();
+                for &i in entries {
+                    extra.add_normal(s, outputs[i].condition.clone());
+                }
+                rewritten.push(Output {
+                    symbol: *symbol,
+                    condition: vec![s.pos()],
+                });
+            } else {
+                rewritten.push(outputs[entries[0]].clone());
+            }
+        }
+        self.program.outputs = rewritten;
+        self.grounder.reserve_atoms(extra.atom_count);
+        // The rules go to the solver with the next increment (or with the program, when
+        // the solver is built).
+        self.add_ground(extra);
     }
 
     /// The symbol of an atom, if it has a name.

@@ -107,6 +107,11 @@ impl Emitter {
         Atom::new(self.next_atom)
     }
 
+    /// Continues the numbering above `count` (atoms numbered by someone else).
+    pub fn reserve(&mut self, count: u32) {
+        self.next_atom = self.next_atom.max(count);
+    }
+
     /// The number of atoms handed out so far.
     pub fn atom_count(&self) -> u32 {
         self.next_atom

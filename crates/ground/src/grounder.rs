@@ -286,6 +286,17 @@ impl Grounder {
         self.stats.per_rule.push(RuleStat { span, instances: 0 });
     }
 
+    /// The number of atoms numbered so far (atoms are `1..=atom_count`).
+    pub fn atom_count(&self) -> u32 {
+        self.emitter.atom_count()
+    }
+
+    /// Marks the atoms `1..=count` as in use outside the grounder (a caller's auxiliary
+    /// atoms): later calls number their atoms above them.
+    pub fn reserve_atoms(&mut self, count: u32) {
+        self.emitter.reserve(count);
+    }
+
     /// The statistics of all calls so far (instances accumulate; the rest describes the
     /// last call).
     pub fn stats(&self) -> &GroundStats {

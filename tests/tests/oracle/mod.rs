@@ -306,3 +306,241 @@ pub fn scratch(test: &str) -> std::path::PathBuf {
     std::fs::create_dir_all(&dir).expect("the scratch directory can be created");
     dir
 }
+
+/// A default-negation sign.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Sign {
+    /// No sign.
+    Pos,
+    /// `not`.
+    Not,
+    /// `not not`.
+    NotNot,
+}
+
+/// A literal over a named atom.
+#[derive(Clone, Copy, Debug)]
+pub struct Lit(pub Sign, pub &'static str);
+
+/// A program written twice: as clingo text and as the formula it means.
+#[derive(Default)]
+pub struct Program {
+    /// The clingo text.
+    pub text: String,
+    /// The atoms' names, by number.
+    pub names: Vec<String>,
+    /// The formula, as a conjunction of rules.
+    pub rules: Vec<F>,
+    /// `#show` statements: `(term, condition)`.
+    pub shows: Vec<(String, F)>,
+    /// Whether a `#show.` or `#show p/n.` hides the atoms that no statement shows
+    /// (show terms alone do not, as in clingo).
+    pub hide_atoms: bool,
+    /// Weak constraints `(body, weight)` at one priority.
+    pub weak: Vec<(F, i64)>,
+}
+
+impl Program {
+    pub fn atom(&mut self, name: &str) -> F {
+        let i = match self.names.iter().position(|n| n == name) {
+            Some(i) => i,
+            None => {
+                self.names.push(name.to_string());
+                self.names.len() - 1
+            }
+        };
+        F::Atom(i as u8)
+    }
+
+    pub fn lit(&mut self, l: Lit) -> F {
+        let a = self.atom(l.1);
+        match l.0 {
+            Sign::Pos => a,
+            Sign::Not => F::not(a),
+            Sign::NotNot => F::not(F::not(a)),
+        }
+    }
+
+    pub fn conj(&mut self, c: &[Lit]) -> F {
+        F::And(c.iter().map(|&l| self.lit(l)).collect())
+    }
+
+    pub fn say(&mut self, text: &str) {
+        self.text.push_str(text);
+        self.text.push(' ');
+    }
+
+    pub fn rule(&mut self, text: &str, f: F) {
+        self.say(text);
+        self.rules.push(f);
+    }
+
+    /// The oracle's outcome: the stable models, shown, with their optimum when the
+    /// program has weak constraints.
+    pub fn oracle(&self, mode: Mode) -> Outcome {
+        let all = F::And(self.rules.clone());
+        let models = stable_models(&all, self.names.len());
+        let shown = |x: u32| -> Vec<String> {
+            let mut s: Vec<String> = self
+                .shows
+                .iter()
+                .filter(|(_, c)| c.sat(x))
+                .map(|(t, _)| t.clone())
+                .collect();
+            if !self.hide_atoms {
+                s.extend(
+                    (0..self.names.len())
+                        .filter(|&i| x & (1 << i) != 0)
+                        .map(|i| self.names[i].clone()),
+                );
+            }
+            s.sort();
+            s.dedup();
+            s
+        };
+        match mode {
+            Mode::Models => return Outcome::models(models.into_iter().map(shown).collect()),
+            Mode::Project => {
+                let mut sets: Vec<Vec<String>> = models.into_iter().map(shown).collect();
+                sets.sort();
+                sets.dedup();
+                return Outcome::models(sets);
+            }
+            Mode::Brave | Mode::Cautious => {
+                let sets: Vec<Vec<String>> = models.into_iter().map(shown).collect();
+                let Some(first) = sets.first() else {
+                    return Outcome::Consequences(None);
+                };
+                let mut out: Vec<String> = if mode == Mode::Brave {
+                    sets.iter().flatten().cloned().collect()
+                } else {
+                    first
+                        .iter()
+                        .filter(|s| sets.iter().all(|m| m.contains(s)))
+                        .cloned()
+                        .collect()
+                };
+                out.sort();
+                out.dedup();
+                return Outcome::Consequences(Some(out));
+            }
+            Mode::OptN => {}
+        }
+        let cost = |x: u32| -> i64 {
+            self.weak
+                .iter()
+                .filter(|(b, _)| b.sat(x))
+                .map(|(_, w)| w)
+                .sum()
+        };
+        let Some(best) = models.iter().map(|&x| cost(x)).min() else {
+            return Outcome::Optimal(Vec::new(), Vec::new());
+        };
+        let Outcome::Models(ms) = Outcome::models(
+            models
+                .into_iter()
+                .filter(|&x| cost(x) == best)
+                .map(shown)
+                .collect(),
+        ) else {
+            unreachable!("models() gives models")
+        };
+        Outcome::Optimal(vec![best], ms)
+    }
+}
+
+/// The clingo text of a literal.
+pub fn text(l: Lit) -> String {
+    match l.0 {
+        Sign::Pos => l.1.to_string(),
+        Sign::Not => format!("not {}", l.1),
+        Sign::NotNot => format!("not not {}", l.1),
+    }
+}
+
+/// The clingo text of a conjunction.
+pub fn conj_text(c: &[Lit]) -> String {
+    c.iter().map(|&l| text(l)).collect::<Vec<_>>().join(", ")
+}
+
+/// What a case asks the solvers for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    /// All answer sets.
+    Models,
+    /// The optimal answer sets (`--opt-mode=optN`).
+    OptN,
+    /// Brave consequences.
+    Brave,
+    /// Cautious consequences.
+    Cautious,
+    /// All answer sets projected onto the shown symbols (`--project`).
+    Project,
+}
+
+impl Mode {
+    /// The command line of the mode (clingo's and aspire's).
+    pub fn args(self) -> &'static str {
+        match self {
+            Mode::Models => "0",
+            Mode::OptN => "0 --opt-mode=optN",
+            Mode::Brave => "0 --enum-mode=brave",
+            Mode::Cautious => "0 --enum-mode=cautious",
+            Mode::Project => "0 --project",
+        }
+    }
+}
+
+/// Runs every case through aspire and the two referees; panics with the first
+/// disagreements.
+pub fn check_all(test: &str, cases: Vec<(Program, Mode)>) {
+    let dir = scratch(test);
+    let mut failures = Vec::new();
+    let mut got_all = Vec::with_capacity(cases.len());
+    for (i, (p, mode)) in cases.iter().enumerate() {
+        let got = aspire_outcome(&dir, &format!("c{i}"), &p.text, mode.args());
+        let want = p.oracle(*mode);
+        if got != want {
+            failures.push(format!(
+                "{}\n  formula: {want:?}\n  aspire:  {got:?}",
+                p.text
+            ));
+        }
+        got_all.push(got);
+    }
+    let batch: Vec<(String, Vec<String>)> = cases
+        .iter()
+        .map(|(p, mode)| {
+            let a: Vec<String> = mode
+                .args()
+                .split_whitespace()
+                .skip(1)
+                .map(str::to_string)
+                .collect();
+            (p.text.clone(), a)
+        })
+        .collect();
+    match clingo_batch(&batch) {
+        None => eprintln!("{test}: skipped the clingo comparison: python3 has no clingo module"),
+        Some(clingo) => {
+            for ((p, _), (want, got)) in cases.iter().zip(clingo.iter().zip(&got_all)) {
+                if want != got {
+                    failures.push(format!("{}\n  clingo: {want:?}\n  aspire: {got:?}", p.text));
+                }
+            }
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(
+        failures.is_empty(),
+        "{} of {} cases disagree; the first:\n{}",
+        failures.len(),
+        cases.len(),
+        failures
+            .iter()
+            .take(8)
+            .cloned()
+            .collect::<Vec<_>>()
+            .join("\n")
+    );
+}
