@@ -77,36 +77,40 @@ fn canonical(atom: &AtomPat, kept: &[VarId], projected: &dyn Fn(VarId) -> bool) 
     }
 }
 
-/// Projects the literals of `rule` (see the module doc); the projection rules are
-/// appended to `out` before the rewritten rule.
-pub fn project(
-    mut rule: Rule,
-    preds: &mut Preds,
-    symbols: &mut SymbolTable,
-    counter: &mut u32,
-    projections: &mut Projections,
-    out: &mut Vec<Rule>,
-) {
-    let top_level = rule.body.len();
-    if top_level == 0 {
-        out.push(rule);
-        return;
-    }
-    // Occurrences of each variable in the whole rule.
-    let mut count = vec![0u32; rule.vars.len()];
-    rule.for_each_term(&mut |t| t.for_each_var(&mut |v| count[v.raw() as usize] += 1));
-    let mut extra = Vec::new();
-    for i in 0..rule.body.len() {
-        let Lit::Atom { sign, atom, span } = &rule.body[i] else {
-            continue;
+/// What projecting one rule's literals needs.
+struct Projector<'a> {
+    preds: &'a mut Preds,
+    symbols: &'a mut SymbolTable,
+    counter: &'a mut u32,
+    projections: &'a mut Projections,
+    /// Occurrences of each variable in the whole rule.
+    count: Vec<u32>,
+    /// The rule's variables (names and spans), for the projection rules.
+    vars: &'a [(aspire_base::StrId, Span)],
+    span: Span,
+    origin: crate::ir::OriginId,
+    anonymous: aspire_base::StrId,
+    /// The projection rules made so far.
+    extra: Vec<Rule>,
+}
+
+impl Projector<'_> {
+    /// Projects the anonymous variables out of the atom literal `lit`, if it has any and
+    /// the literal alone binds what it keeps.
+    fn literal(&mut self, lit: &mut Lit) {
+        let Lit::Atom { atom, span, .. } = lit else {
+            return;
         };
-        if *sign == Sign::Pos && top_level < 2 {
-            continue;
+        if let Some(projected) = self.atom(atom, *span) {
+            *atom = projected;
         }
-        // Only anonymous variables are projected (see the module doc).
-        let anonymous = symbols.strings_mut().intern("_");
+    }
+
+    /// The projected atom for `atom` (see [`Projector::literal`]).
+    fn atom(&mut self, atom: &AtomPat, span: Span) -> Option<AtomPat> {
+        let (count, vars, anonymous) = (&self.count, self.vars, self.anonymous);
         let projectable =
-            |v: VarId| count[v.raw() as usize] == 1 && rule.vars[v.raw() as usize].0 == anonymous;
+            |v: VarId| count[v.raw() as usize] == 1 && vars[v.raw() as usize].0 == anonymous;
         let mut single = false;
         let mut kept: Vec<VarId> = Vec::new();
         for t in &atom.args {
@@ -119,56 +123,128 @@ pub fn project(
             });
         }
         if !single {
-            continue;
+            return None;
         }
         // The literal alone must bind what it keeps.
         let positive = Lit::Atom {
             sign: Sign::Pos,
             atom: atom.clone(),
-            span: *span,
+            span,
         };
         let bound = crate::safety::bound_by(std::slice::from_ref(&positive));
         let mut all = true;
         for_each_lit_var(&positive, &mut |v| all &= bound.contains(v));
         if !all {
-            continue;
+            return None;
         }
         let args: Vec<Term> = kept.iter().map(|&v| Term::Var(v)).collect();
         let key = canonical(atom, &kept, &projectable);
-        if let Some(&pred) = projections.get(&key) {
-            rule.body[i] = Lit::Atom {
-                sign: *sign,
-                atom: AtomPat { pred, args },
-                span: *span,
-            };
-            continue;
+        if let Some(&pred) = self.projections.get(&key) {
+            return Some(AtomPat { pred, args });
         }
-        *counter += 1;
-        let name = symbols
-            .strings_mut()
-            .intern(&format!("#p{}_{}", rule.origin.raw(), *counter));
-        let pred = preds.intern(Sig {
+        *self.counter += 1;
+        let name = self.symbols.strings_mut().intern(&format!(
+            "#p{}_{}",
+            self.origin.raw(),
+            *self.counter
+        ));
+        let pred = self.preds.intern(Sig {
             name,
             arity: kept.len() as u32,
             negated: false,
         });
-        projections.insert(key, pred);
-        extra.push(Rule {
+        self.projections.insert(key, pred);
+        self.extra.push(Rule {
             head: Head::Atom(AtomPat {
                 pred,
                 args: args.clone(),
             }),
             body: vec![positive],
-            vars: rule.vars.clone(),
-            span: rule.span,
-            origin: rule.origin,
+            vars: self.vars.to_vec(),
+            span: self.span,
+            origin: self.origin,
         });
-        rule.body[i] = Lit::Atom {
-            sign: *sign,
-            atom: AtomPat { pred, args },
-            span: *span,
-        };
+        Some(AtomPat { pred, args })
     }
+
+    /// Projects the negated atoms of nested literals (conditions, aggregate elements,
+    /// the literal of a conditional literal): there `not p(X,_)` would leave `_`
+    /// unbound, while a positive literal binds its anonymous variables itself.
+    fn nested(&mut self, lits: &mut [Lit]) {
+        for lit in lits {
+            match lit {
+                Lit::Atom { sign, .. } if *sign != Sign::Pos => self.literal(lit),
+                Lit::Agg(a) => {
+                    for e in &mut a.elems {
+                        self.nested(&mut e.cond);
+                    }
+                }
+                Lit::Cond(c) => {
+                    for (l, ext) in &mut c.alts {
+                        self.nested(std::slice::from_mut(l));
+                        self.nested(ext);
+                    }
+                    self.nested(&mut c.cond);
+                }
+                _ => {}
+            }
+        }
+    }
+}
+
+/// Projects the literals of `rule` (see the module doc); the projection rules are
+/// appended to `out` before the rewritten rule.
+pub fn project(
+    mut rule: Rule,
+    preds: &mut Preds,
+    symbols: &mut SymbolTable,
+    counter: &mut u32,
+    projections: &mut Projections,
+    out: &mut Vec<Rule>,
+) {
+    let top_level = rule.body.len();
+    // Occurrences of each variable in the whole rule.
+    let mut count = vec![0u32; rule.vars.len()];
+    rule.for_each_term(&mut |t| t.for_each_var(&mut |v| count[v.raw() as usize] += 1));
+    let anonymous = symbols.strings_mut().intern("_");
+    let mut body = std::mem::take(&mut rule.body);
+    let mut head = std::mem::replace(&mut rule.head, Head::Constraint);
+    let mut p = Projector {
+        preds,
+        symbols,
+        counter,
+        projections,
+        count,
+        vars: &rule.vars,
+        span: rule.span,
+        origin: rule.origin,
+        anonymous,
+        extra: Vec::new(),
+    };
+    for lit in &mut body {
+        match lit {
+            // A positive literal is projected only when this pays: the body has
+            // another literal to join with.
+            Lit::Atom { sign, .. } if *sign != Sign::Pos || top_level >= 2 => p.literal(lit),
+            Lit::Agg(_) | Lit::Cond(_) => p.nested(std::slice::from_mut(lit)),
+            _ => {}
+        }
+    }
+    if let Head::Disjunction(elems) = &mut head {
+        for e in elems {
+            p.nested(&mut e.cond);
+            for (sign, atom) in &mut e.lits {
+                if *sign != Sign::Pos
+                    && let Some(projected) = p.atom(atom, rule.span)
+                {
+                    *atom = projected;
+                }
+            }
+        }
+    }
+    let extra = std::mem::take(&mut p.extra);
+    rule.body = body;
+    rule.head = head;
     out.extend(extra);
     out.push(rule);
 }
@@ -207,6 +283,32 @@ mod tests {
         assert_ne!(aux(lines[3]), aux(lines[0]), "{text}");
         assert!(lines[1].contains("(B,T)"), "{text}");
         assert!(lines[2].contains("(L,T)"), "{text}");
+    }
+
+    #[test]
+    fn negated_anonymous_variables_are_projected_inside_conditions() {
+        // In a conditional literal, an aggregate element and a head condition alike:
+        // `not p(X,_)` becomes `not #p(X)` with `#p(X) :- p(X,_).`, shared by all three.
+        let l = lower(
+            ":- not p(X,_) : q(X).\n\
+             :- #count{ X : not p(X,_), q(X) } > 1.\n\
+             a(X) : q(X), not p(X,_) :- r.",
+        );
+        let text = l.text();
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines.len(), 4, "{text}");
+        assert!(
+            lines[0].starts_with("#p") && lines[0].ends_with(":-p(X,_)."),
+            "{text}"
+        );
+        assert!(!lines[1..].iter().any(|l| l.contains(",_")), "{text}");
+    }
+
+    #[test]
+    fn positive_anonymous_variables_inside_conditions_stay() {
+        // A positive literal binds its anonymous variables itself.
+        let l = lower("z :- #count{ X : p(X,_) } > 1.");
+        assert_eq!(l.text().lines().count(), 1, "{}", l.text());
     }
 
     #[test]

@@ -9,10 +9,9 @@
 //! - a set aggregate `2 { a; not b : c }` becomes `#count` with the literal (atom and
 //!   sign) as the tuple of each element.
 
-use super::{Lowerer, RuleCx, Scope, literal_var_names};
+use super::{Lowerer, RuleCx, Scope, fold, literal_var_names};
 use crate::ir::{self, AggElem, AggGuard, CondLit, Lit};
-use crate::rewrite::heads::atom_term;
-use aspire_base::Diagnostic;
+use aspire_base::{Diagnostic, StrId};
 use aspire_program::Symbol;
 use aspire_syntax::ast::{self, BodyLiteral, CmpOp, LiteralKind, Sign, TermKind};
 
@@ -181,11 +180,13 @@ impl Lowerer<'_> {
                 let mut elems = Vec::new();
                 for (k, e) in s.elements.iter().enumerate() {
                     let mut local = Scope::local();
+                    let mut cond = Vec::new();
+                    self.literal(&e.literal, cx, &mut local, &mut cond)?;
                     // The tuple is the literal itself: its atom and its sign.
                     let mut terms = Vec::new();
-                    match &e.literal.kind {
-                        LiteralKind::Atom(a) => {
-                            terms.push(self.term(&atom_term(a), cx, &mut local)?);
+                    match (&e.literal.kind, cond.first()) {
+                        (LiteralKind::Atom(_), Some(Lit::Atom { sign, atom, .. })) => {
+                            terms.push(self.tuple_atom(atom, *sign, cx));
                             terms.push(ir::Term::Sym(Symbol::int(e.literal.sign as i32)));
                         }
                         _ => {
@@ -197,8 +198,6 @@ impl Lowerer<'_> {
                             }
                         }
                     }
-                    let mut cond = Vec::new();
-                    self.literal(&e.literal, cx, &mut local, &mut cond)?;
                     for l in &e.condition {
                         self.literal(l, cx, &mut local, &mut cond)?;
                     }
@@ -220,9 +219,59 @@ impl Lowerer<'_> {
         }
     }
 
+    /// The term standing for the atom of a set aggregate's element literal. A positive
+    /// literal shares its variables with the tuple, anonymous ones too (`2 { p(_,X) :
+    /// q(X) }` counts every `p` atom, as clingo does); under `not` an anonymous variable
+    /// is projected away (`not p(X,_)` holds once per `X`), so it is a constant here.
+    fn tuple_atom(&mut self, atom: &ir::AtomPat, sign: Sign, cx: &RuleCx) -> ir::Term {
+        let sig = self.preds.sigs[atom.pred];
+        if atom.args.is_empty() {
+            return ir::Term::Sym(self.symbols.constant(sig.name, sig.negated));
+        }
+        let anonymous = self.symbols.strings_mut().intern("_");
+        let args: Vec<ir::Term> = atom
+            .args
+            .iter()
+            .map(|t| anonymous_to_constant(t, sign, anonymous, cx))
+            .collect();
+        fold(
+            ir::Term::Fun(sig.name, args.into(), sig.negated),
+            self.symbols,
+        )
+    }
+
     fn id(&mut self) -> u32 {
         let id = *self.next_id;
         *self.next_id += 1;
         id
+    }
+}
+
+/// `t` with its anonymous variables replaced by `0` when `sign` negates the literal.
+fn anonymous_to_constant(t: &ir::Term, sign: Sign, anonymous: StrId, cx: &RuleCx) -> ir::Term {
+    if sign == Sign::Pos {
+        return t.clone();
+    }
+    match t {
+        ir::Term::Var(v) if cx.name(*v) == anonymous => ir::Term::Sym(Symbol::int(0)),
+        ir::Term::Fun(n, args, neg) => ir::Term::Fun(
+            *n,
+            args.iter()
+                .map(|a| anonymous_to_constant(a, sign, anonymous, cx))
+                .collect(),
+            *neg,
+        ),
+        ir::Term::Unary(op, a, sp) => ir::Term::Unary(
+            *op,
+            Box::new(anonymous_to_constant(a, sign, anonymous, cx)),
+            *sp,
+        ),
+        ir::Term::Binary(op, a, b, sp) => ir::Term::Binary(
+            *op,
+            Box::new(anonymous_to_constant(a, sign, anonymous, cx)),
+            Box::new(anonymous_to_constant(b, sign, anonymous, cx)),
+            *sp,
+        ),
+        _ => t.clone(),
     }
 }

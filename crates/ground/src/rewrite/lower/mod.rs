@@ -131,6 +131,10 @@ impl RuleCx {
             globals: HashMap::default(),
         }
     }
+    /// The name of variable `v`.
+    pub(super) fn name(&self, v: VarId) -> StrId {
+        self.vars[v.raw() as usize].0
+    }
     pub(super) fn fresh(&mut self, name: StrId, span: Span, global: bool) -> VarId {
         let v = VarId::from_raw(self.vars.len() as u32);
         self.vars.push((name, span));
