@@ -115,11 +115,7 @@ impl Control {
             return;
         }
         let mut extra = GroundProgram::new();
-        extra.atom_count = self
-            .program
-            .atom_count
-            .max(self.pending.atom_count)
-            .max(self.grounder.atom_count());
+        extra.atom_count = self.program.atom_count.max(self.grounder.atom_count());
         let mut rewritten: Vec<Output> = Vec::with_capacity(groups.len());
         for (symbol, entries) in &groups {
             let always = entries.iter().any(|&i| outputs[i].condition.is_empty());
