@@ -8,7 +8,8 @@
 use crate::args::{self, Args};
 use crate::output::{ModelOut, Printer, Summary};
 use crate::run::{
-    EXIT_ERROR, arm, configure_solver, exit_code, input_error, report, say_interrupted, status,
+    EXIT_ERROR, arm, configure_solver, exit_code, ground_stop, ground_stopped, input_error, report,
+    say_interrupted, status,
 };
 use aspire_engine::{Control, Model, Satisfiability, SolveSummary};
 use std::process::ExitCode;
@@ -70,10 +71,14 @@ pub(crate) fn run(
         } else {
             parts.push(Part::base(ctl.symbols_mut()));
         }
+        ctl.set_ground_stop(ground_stop(args, start));
         let grounded = ctl.ground_parts(&parts).map(|_| ());
         let diags = ctl.take_diagnostics();
         report(&diags, ctl.sources(), &args.warnings);
         if let Err(e) = grounded {
+            if let Some(code) = ground_stopped(&e, printer, start) {
+                return code;
+            }
             return input_error(printer, start, &e.to_string());
         }
         if limits.is_none() {

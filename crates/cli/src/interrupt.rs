@@ -4,7 +4,8 @@
 //! FFI, which our `unsafe_code = deny` lint rightly forbids here) sets a global flag and,
 //! when a solver is running, that solver's interrupt flag. The solve call then returns
 //! with the models found so far and its summary says `interrupted`; the exit code gets
-//! clasp's interrupt bit (1). Grounding is not interruptible: a second Ctrl-C exits.
+//! clasp's interrupt bit (1). Grounding watches a flag of its own, registered the same
+//! way (`run::ground_stop`); a second Ctrl-C exits at once.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
@@ -15,7 +16,7 @@ static CURRENT: Mutex<Option<Arc<AtomicBool>>> = Mutex::new(None);
 /// Installs the handler (once; later calls do nothing).
 pub fn install() {
     let _ = ctrlc::set_handler(|| {
-        // A second Ctrl-C ends the process at once (grounding cannot be interrupted).
+        // A second Ctrl-C ends the process at once.
         if INTERRUPTED.swap(true, Ordering::SeqCst) {
             eprintln!("*** Info : (aspire): INTERRUPTED by signal!");
             std::process::exit(1);

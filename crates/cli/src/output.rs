@@ -91,6 +91,8 @@ pub struct Summary {
     pub cpu_time: f64,
     /// Extra `Name : value` lines for `--stats` (already formatted, in order).
     pub stats: Vec<(String, String)>,
+    /// clingo's line for a run that stopped early: `TIME LIMIT` or `INTERRUPTED`.
+    pub interrupted: Option<&'static str>,
 }
 
 /// Writes clingo-shaped output to standard output.
@@ -270,6 +272,9 @@ impl Printer {
                 let c = self.comment();
                 let mut t = String::new();
                 let _ = writeln!(t, "{c}");
+                if let Some(why) = s.interrupted {
+                    let _ = writeln!(t, "{c}{why:<13}: 1");
+                }
                 let plus = if s.exhausted { "" } else { "+" };
                 let _ = writeln!(t, "{c}Models       : {}{plus}", s.models);
                 // clingo: the consequence line comes before the optimum lines.
@@ -365,6 +370,9 @@ impl Printer {
             json!([{ "Start": 0.0, "Witnesses": witnesses, "Stop": round3(s.time) }]),
         );
         doc.insert("Result".into(), json!(status.as_str()));
+        if let Some(why) = s.interrupted {
+            doc.insert(why.into(), json!(1));
+        }
         doc.insert("Models".into(), Value::Object(models));
         doc.insert("Calls".into(), json!(s.calls));
         doc.insert(

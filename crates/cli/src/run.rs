@@ -230,13 +230,57 @@ pub fn clingo(args: &Args) -> ExitCode {
     if ctl.incmode() {
         return crate::incmode::run(args, &mut ctl, &mut printer, start);
     }
+    ctl.set_ground_stop(ground_stop(args, start));
     let grounded = ctl.ground().map(|_| ());
     let diags = ctl.take_diagnostics();
     report(&diags, ctl.sources(), &args.warnings);
     if let Err(e) = grounded {
+        if let Some(code) = ground_stopped(&e, &mut printer, start) {
+            return code;
+        }
         return input_error(&mut printer, start, &e.to_string());
     }
     solve_and_print(args, &mut ctl, &mut printer, start)
+}
+
+/// What stops grounding early: `--time-limit` counted from the start of the run, and
+/// Ctrl-C (a flag the signal handler sets).
+pub(crate) fn ground_stop(args: &Args, start: Instant) -> aspire_engine::GroundStop {
+    let flag = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    crate::interrupt::watch(flag.clone());
+    aspire_engine::GroundStop {
+        deadline: args
+            .time_limit
+            .map(|t| start + std::time::Duration::from_secs_f64(t)),
+        interrupt: Some(flag),
+    }
+}
+
+/// A run whose grounding stopped early ends as clingo's does: `UNKNOWN`, the summary
+/// with its `TIME LIMIT` or `INTERRUPTED` line, clingo's info line on standard error,
+/// and exit code 1 (clasp's interrupt bit, no model, search not exhausted).
+pub(crate) fn ground_stopped(
+    e: &aspire_engine::Error,
+    printer: &mut Printer,
+    start: Instant,
+) -> Option<ExitCode> {
+    let why = match e {
+        aspire_engine::Error::TimeLimit => "TIME LIMIT",
+        aspire_engine::Error::Interrupted => "INTERRUPTED",
+        _ => return None,
+    };
+    eprintln!("*** Info : (aspire): INTERRUPTED by signal!");
+    let _ = printer.result(Status::Unknown);
+    let time = start.elapsed().as_secs_f64();
+    let summary = Summary {
+        calls: 1,
+        time,
+        cpu_time: crate::cpu::process_seconds(time),
+        interrupted: Some(why),
+        ..Summary::default()
+    };
+    let _ = printer.summary(Status::Unknown, &summary, false);
+    Some(ExitCode::from(1))
 }
 
 /// Applies `--time-limit` and registers the solver with the Ctrl-C handler.
@@ -403,6 +447,7 @@ fn solve_and_print(
         unsat_time: 0.0,
         cpu_time: crate::cpu::process_seconds(time),
         stats: Vec::new(),
+        interrupted: None,
     };
     if args.stats > 0 {
         s.stats = stats_lines(ctl, args.stats);

@@ -75,6 +75,11 @@ pub enum Error {
     /// The session's solving half is lent out ([`Control::lend_solver`]): solving and
     /// changing externals wait until it is back.
     Lent,
+    /// Grounding stopped at the deadline of [`Control::set_ground_stop`].
+    TimeLimit,
+    /// Grounding stopped because the interrupt flag of [`Control::set_ground_stop`]
+    /// was set.
+    Interrupted,
 }
 
 impl fmt::Display for Error {
@@ -84,6 +89,8 @@ impl fmt::Display for Error {
             Error::Ground => f.write_str("grounding stopped because of errors"),
             Error::Solve(m) => write!(f, "solving failed: {m}"),
             Error::Lent => f.write_str("the session's solver is lent out"),
+            Error::TimeLimit => f.write_str("grounding stopped at the time limit"),
+            Error::Interrupted => f.write_str("grounding interrupted"),
         }
     }
 }
@@ -372,6 +379,13 @@ impl Control {
         Ok(())
     }
 
+    /// Makes later ground calls stop early when `stop`'s deadline passes or its flag
+    /// is set (`--time-limit`, Ctrl-C): they return [`Error::TimeLimit`] or
+    /// [`Error::Interrupted`], and the session grounds nothing more.
+    pub fn set_ground_stop(&mut self, stop: aspire_ground::Stop) {
+        self.grounder.set_stop(stop);
+    }
+
     /// Grounds the `base` part of everything loaded so far.
     pub fn ground(&mut self) -> Result<&GroundProgram, Error> {
         let base = Part::base(&mut self.symbols);
@@ -389,7 +403,15 @@ impl Control {
         let delta = self
             .grounder
             .ground(parts, &mut self.symbols, &mut self.diagnostics)
-            .map_err(|_| Error::Ground)?;
+            .map_err(|e| match e {
+                aspire_ground::GroundError::Errors(_) => Error::Ground,
+                aspire_ground::GroundError::Stopped(aspire_ground::Stopped::TimeLimit) => {
+                    Error::TimeLimit
+                }
+                aspire_ground::GroundError::Stopped(aspire_ground::Stopped::Interrupted) => {
+                    Error::Interrupted
+                }
+            })?;
         if self.lent {
             self.held.push(delta);
             return Ok(self.held.last().expect("just pushed"));

@@ -13,7 +13,7 @@ mod models;
 mod simplify;
 mod solving;
 
-pub use aspire_ground::{Config as GroundConfig, Part};
+pub use aspire_ground::{Config as GroundConfig, Part, Stop as GroundStop};
 pub use aspire_program::{
     Atom, AtomLit, ExternalValue, GroundProgram, Symbol, SymbolRef, SymbolTable,
 };

@@ -30,6 +30,7 @@ use crate::pending::Pending;
 use crate::plan::{self, PlanCtx};
 use crate::recursive::{self, Rec, RecKind, Tables};
 use crate::rewrite::lower::Preds;
+use crate::stop::Watch;
 use aspire_base::{Diagnostic, Diagnostics, HashSet, IndexVec, Span};
 use aspire_program::{Symbol, SymbolTable};
 use aspire_syntax::ast::Sign;
@@ -82,6 +83,8 @@ pub struct Ctx<'a> {
     pub preds: &'a mut Preds,
     /// Semi-naive (true) or naive (false) evaluation.
     pub semi_naive: bool,
+    /// The caller's deadline and interrupt flag.
+    pub watch: &'a Watch,
 }
 
 struct RuleState {
@@ -175,6 +178,10 @@ pub fn component(ctx: &mut Ctx<'_>, comp: &Component, rules: &[ir::Rule], open: 
     loop {
         let mut grew = false;
         for st in &mut states {
+            // A stop seen inside the last evaluation, or due now, ends the component.
+            if ctx.watch.tick() {
+                return;
+            }
             let rule = &local[st.rule];
             let closed = local_closed[st.rule];
             set_open(open, closed, false);
@@ -260,6 +267,7 @@ pub fn component(ctx: &mut Ctx<'_>, comp: &Component, rules: &[ir::Rule], open: 
             ctx.cache,
             &mut ctx.undefined,
             &mut ctx.undefined_order,
+            ctx.watch,
         );
     }
 }
@@ -308,6 +316,7 @@ fn evaluate(
         body: Vec::new(),
         undefined: &mut ctx.undefined,
         undefined_order: &mut ctx.undefined_order,
+        watch: ctx.watch,
     };
     let mut count = 0u64;
     // Instances that differ only in singleton variables are emitted once.

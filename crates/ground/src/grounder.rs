@@ -28,6 +28,7 @@ use crate::instantiate::Cache;
 use crate::ir::{self, Head, Lit, OriginId, PredId, Sig};
 use crate::rewrite::{self, consts::Consts, lower::Directives, lower::Lowerer, lower::Preds};
 use crate::stats::{GroundStats, RuleStat};
+use crate::stop::{Stop, Stopped, Watch};
 use aspire_base::{Diagnostic, Diagnostics, HashMap, HashSet, IndexVec, Span, StrId};
 use aspire_program::{GroundProgram, Symbol, SymbolTable};
 use aspire_syntax::ast;
@@ -90,16 +91,25 @@ impl Part {
     }
 }
 
-/// Grounding stopped because of errors (they are in the diagnostics).
+/// Why a ground call returned no program.
 #[derive(Clone, Debug, PartialEq, Eq)]
-pub struct GroundError {
-    /// Number of errors reported.
-    pub errors: usize,
+pub enum GroundError {
+    /// Errors were reported (they are in the diagnostics): how many.
+    Errors(usize),
+    /// The call stopped early, at the caller's deadline or interrupt flag (see
+    /// [`Grounder::set_stop`]); the grounder's state is part-way.
+    Stopped(Stopped),
 }
 
 impl std::fmt::Display for GroundError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "grounding stopped because of errors")
+        match self {
+            GroundError::Errors(_) => write!(f, "grounding stopped because of errors"),
+            GroundError::Stopped(Stopped::TimeLimit) => {
+                write!(f, "grounding stopped at the time limit")
+            }
+            GroundError::Stopped(Stopped::Interrupted) => write!(f, "grounding interrupted"),
+        }
     }
 }
 
@@ -137,6 +147,8 @@ pub struct Grounder {
     /// The calls that grounded several instances of a part as one (each has its own
     /// part predicate, see [`crate::instances`]).
     part_calls: u32,
+    /// When ground calls stop early.
+    stop: Stop,
 }
 
 impl std::fmt::Debug for Grounder {
@@ -172,6 +184,7 @@ impl Grounder {
             facts: crate::facts::FactStore::default(),
             incmode: false,
             part_calls: 0,
+            stop: Stop::default(),
         }
     }
 
@@ -183,6 +196,13 @@ impl Grounder {
     /// Changes the options (e.g. the warning switches) for the next calls.
     pub fn config_mut(&mut self) -> &mut Config {
         &mut self.config
+    }
+
+    /// Makes later ground calls stop early when `stop`'s deadline passes or its flag is
+    /// set: [`Grounder::ground`] then returns [`GroundError::Stopped`] (checked every
+    /// [`crate::stop::CHECK_EVERY`] candidate atoms of the joins, and between rules).
+    pub fn set_stop(&mut self, stop: Stop) {
+        self.stop = stop;
     }
 
     /// Defines a constant from the command line (`-c name=value`); it overrides a
@@ -438,9 +458,7 @@ impl Grounder {
             diags.push(d);
         }
         if diags.error_count() > errors_before {
-            return Err(GroundError {
-                errors: diags.error_count() - errors_before,
-            });
+            return Err(GroundError::Errors(diags.error_count() - errors_before));
         }
         self.apply_directives(&directives);
         while self.domains.len() < self.preds.len() {
@@ -500,6 +518,7 @@ impl Grounder {
 
         // 2. Components in topological order, then 3. the statements without heads.
         let (components, headless) = crate::order::components(&rules, symbols);
+        let watch = Watch::new(self.stop.clone());
         let mut ctx = fixpoint::Ctx {
             domains: &mut self.domains,
             emitter: &mut self.emitter,
@@ -511,6 +530,7 @@ impl Grounder {
             diags: Diagnostics::new(),
             preds: &mut self.preds,
             semi_naive: self.config.semi_naive,
+            watch: &watch,
         };
         let mut open = vec![false; ctx.preds.len()];
         for comp in &components {
@@ -526,6 +546,9 @@ impl Grounder {
             for o in &mut open[before..] {
                 *o = false;
             }
+            if watch.check() {
+                break;
+            }
         }
         let last = Component {
             preds: Vec::new(),
@@ -533,7 +556,9 @@ impl Grounder {
             rules: headless,
             closed: Vec::new(),
         };
-        fixpoint::component(&mut ctx, &last, &rules, &mut open);
+        if watch.stopped().is_none() {
+            fixpoint::component(&mut ctx, &last, &rules, &mut open);
+        }
         let fixpoint::Ctx {
             undefined_order,
             instances,
@@ -541,10 +566,13 @@ impl Grounder {
             ..
         } = ctx;
         diags.append(&mut inner);
+        if let Some(why) = watch.stopped() {
+            self.emitter.take_program();
+            self.cache.clear();
+            return Err(GroundError::Stopped(why));
+        }
         if diags.error_count() > errors_before {
-            return Err(GroundError {
-                errors: diags.error_count() - errors_before,
-            });
+            return Err(GroundError::Errors(diags.error_count() - errors_before));
         }
         for (origin, n) in instances.into_iter().enumerate() {
             self.stats.per_rule[origin].instances += n;

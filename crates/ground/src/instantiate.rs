@@ -28,6 +28,7 @@ use crate::index::Index;
 use crate::ir::{PredId, Term};
 use crate::pattern::{Pat, matches};
 use crate::plan::{AggPlan, CondPlan, Step};
+use crate::stop::Watch;
 use aspire_base::{HashMap, HashSet, IndexVec, Span};
 use aspire_program::{AtomLit, Symbol, SymbolTable};
 use aspire_syntax::ast::Sign;
@@ -72,6 +73,8 @@ pub struct Exec<'a> {
     pub undefined: &'a mut HashSet<Span>,
     /// Spans in first-met order (for deterministic messages).
     pub undefined_order: &'a mut Vec<Span>,
+    /// The caller's deadline and interrupt flag, ticked once per candidate.
+    pub watch: &'a Watch,
 }
 
 impl<'a> Exec<'a> {
@@ -141,11 +144,17 @@ impl<'a> Exec<'a> {
                         };
                         let atoms = d.get_index(*ix).get(&keyv, d.all_args(), d.arity());
                         for &pos in Index::range(atoms, lo, hi) {
+                            if self.watch.tick() {
+                                return;
+                            }
                             self.try_atom(d, pos, pats, steps, i, k);
                         }
                     }
                     None => {
                         for pos in lo..hi {
+                            if self.watch.tick() {
+                                return;
+                            }
                             self.try_atom(d, pos, pats, steps, i, k);
                         }
                     }
@@ -234,6 +243,9 @@ impl<'a> Exec<'a> {
                     return;
                 }
                 for v in l..=h {
+                    if self.watch.tick() {
+                        return;
+                    }
                     if self.bind(pat, Symbol::int(v)) {
                         self.run(steps, i + 1, k);
                     }

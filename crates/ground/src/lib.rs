@@ -62,6 +62,7 @@ pub mod recursive;
 pub mod rewrite;
 pub mod safety;
 pub mod stats;
+pub mod stop;
 pub mod unused;
 
 #[cfg(test)]
@@ -69,3 +70,4 @@ mod testutil;
 
 pub use grounder::{Config, GroundError, Grounder, Part};
 pub use stats::{GroundStats, RuleStat};
+pub use stop::{Stop, Stopped};

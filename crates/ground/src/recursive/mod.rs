@@ -38,6 +38,7 @@ use crate::ir::{Aggregate, CondLit, HeadElem, PredId, VarId};
 use crate::pattern::VarSet;
 use crate::pending::Pending;
 use crate::plan::PlanCtx;
+use crate::stop::Watch;
 use aspire_base::{HashMap, HashSet, IndexVec, Span};
 use aspire_program::{AtomLit, HeadKind, Symbol, SymbolTable};
 use aspire_syntax::ast::{CmpOp, Sign};
@@ -414,6 +415,7 @@ pub fn finish(
     cache: &mut Cache,
     undefined: &mut HashSet<Span>,
     undefined_order: &mut Vec<Span>,
+    watch: &Watch,
 ) {
     for r in recs.iter_mut() {
         let Rec {
@@ -515,6 +517,7 @@ pub fn finish(
                             body: Vec::new(),
                             undefined: &mut *undefined,
                             undefined_order: &mut *undefined_order,
+                            watch,
                         };
                         let lit = ex.literal_part(&lit_plan);
                         let elem = element(em, cond, lit);
