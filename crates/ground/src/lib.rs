@@ -5,20 +5,21 @@
 //!
 //! 1. [`rewrite`]: constants, CR-rules, pools, heads, lowering to [`ir`] rules
 //!    (variables, intervals, anonymous variables, folding, weak constraints), and
-//!    projection of singleton variables; plain facts bypass all this ([`facts`]);
-//! 2. [`safety`]: every variable bound, or an error naming every unsafe one; with
-//!    [`Config::drop_unused`], [`unused`] drops the rules nothing observes;
-//! 3. [`order`]: gringo's dependency analysis over rules (heads unified with body
-//!    atoms), Tarjan SCCs ([`depgraph`]) in topological order, split by positive edges;
-//! 4. [`fixpoint`]: semi-naive instantiation per component, over [`domain`]s with
-//!    [`index`]es, planned by [`plan`] and executed by [`instantiate`]; heads in
-//!    [`head`], buffered in [`pending`]; terms evaluated by [`eval`], matched by
-//!    [`pattern`];
-//! 5. aggregates: elements collected in [`aggregate`], decided in [`decide`]; inside
-//!    recursive components split into accumulating rules ([`recursive`]) and encoded
-//!    with clingo's semantics for non-monotone ones ([`nonmonotone`]);
-//! 6. [`emit`] and [`output`]: the [`GroundProgram`](aspire_program::GroundProgram),
-//!    with auxiliary atoms, minimize and output tables, classical negation constraints.
+//!    projection of singleton variables; plain facts bypass all this
+//!    (`grounder::facts`);
+//! 2. [`analyze`]: safety (every variable bound, or an error naming every unsafe
+//!    one), unused rules (with [`Config::drop_unused`]), and gringo's dependency
+//!    analysis over rules: Tarjan SCCs in topological order, split by positive edges;
+//! 3. [`instantiate`]: semi-naive instantiation per component, over domains with
+//!    indexes, planned and executed by nested-loop joins; terms evaluated and matched;
+//! 4. [`head`]: what each instance derives, buffered and flushed into the domains;
+//! 5. [`aggregate`]: elements collected and decided; inside recursive components
+//!    split into accumulating rules and encoded with clingo's semantics for
+//!    non-monotone ones;
+//! 6. [`emit`]: the [`GroundProgram`](aspire_program::GroundProgram), with auxiliary
+//!    atoms, minimize and output tables, classical negation constraints;
+//! 7. [`grounder`]: the [`Grounder`] that keeps state across ground calls and runs
+//!    one call through the steps above.
 //!
 //! The public entry point is [`Grounder`]:
 //! ```
@@ -36,34 +37,16 @@
 //! assert!(program.rules.is_empty());
 //! ```
 
-pub mod aggregate;
-pub mod decide;
-pub mod dedupe;
-pub mod depgraph;
-pub mod display;
-pub mod domain;
-pub mod emit;
-pub mod eval;
-pub mod facts;
-pub mod fixpoint;
-pub mod grounder;
-pub mod head;
-pub mod index;
-pub mod instances;
-pub mod instantiate;
-pub mod ir;
-pub mod nonmonotone;
-pub mod order;
-pub mod output;
-pub mod pattern;
-pub mod pending;
-pub mod plan;
-pub mod recursive;
-pub mod rewrite;
-pub mod safety;
-pub mod stats;
-pub mod stop;
-pub mod unused;
+mod aggregate;
+mod analyze;
+mod emit;
+mod grounder;
+mod head;
+mod instantiate;
+mod ir;
+mod rewrite;
+mod stats;
+mod stop;
 
 #[cfg(test)]
 mod testutil;

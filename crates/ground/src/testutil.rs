@@ -1,9 +1,10 @@
 //! Helpers for the unit tests of the rewrite passes, the safety check and the planner:
 //! parse a program and lower it to the grounder's rules, printed one per line.
 
-use crate::display::Printer;
+use crate::ir::display::Printer;
+use crate::ir::preds::Preds;
 use crate::ir::{OriginId, Rule};
-use crate::rewrite::{self, consts::Consts, lower::Directives, lower::Lowerer, lower::Preds};
+use crate::rewrite::{self, consts::Consts, lower::Directives, lower::Lowerer};
 use aspire_base::{Diagnostics, HashMap, Idx};
 use aspire_program::SymbolTable;
 

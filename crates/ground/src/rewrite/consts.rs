@@ -70,11 +70,6 @@ impl Consts {
         Consts { map }
     }
 
-    /// The value of constant `name`, if defined.
-    pub fn get(&self, name: StrId) -> Option<&Term> {
-        self.map.get(&name)
-    }
-
     /// Whether no constant is defined.
     pub fn is_empty(&self) -> bool {
         self.map.is_empty()

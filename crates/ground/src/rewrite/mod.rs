@@ -13,7 +13,7 @@
 //!    with a minimize head;
 //! 6. [`project`]: variables that occur once are projected out of body literals.
 //!
-//! The result is checked for safety ([`crate::safety`]) before it is grounded.
+//! The result is checked for safety ([`crate::analyze::safety`]) before it is grounded.
 
 pub mod consts;
 pub mod cr;

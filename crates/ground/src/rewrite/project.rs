@@ -29,9 +29,9 @@
 //! predicates are named `#p<statement>_<k>` after their first statement; `#` keeps
 //! them apart from user predicates and out of answer sets.
 
+use crate::ir::for_each_lit_var;
+use crate::ir::preds::Preds;
 use crate::ir::{AtomPat, Head, Lit, PredId, Rule, Sig, Term, VarId};
-use crate::plan::for_each_lit_var;
-use crate::rewrite::lower::Preds;
 use aspire_base::{HashMap, Span};
 use aspire_program::SymbolTable;
 use aspire_syntax::ast::Sign;
@@ -131,7 +131,7 @@ impl Projector<'_> {
             atom: atom.clone(),
             span,
         };
-        let bound = crate::safety::bound_by(std::slice::from_ref(&positive));
+        let bound = crate::analyze::safety::bound_by(std::slice::from_ref(&positive));
         let mut all = true;
         for_each_lit_var(&positive, &mut |v| all &= bound.contains(v));
         if !all {

@@ -24,45 +24,14 @@
 //! :~ p(X). [X@2, a]                  ⇒  #minimize(V0, 2, (a)) :- p(V0).
 //! ```
 
-use crate::eval;
+use crate::instantiate::eval;
+use crate::ir::preds::Preds;
 use crate::ir::{self, AtomPat, HeadElem, Lit, OriginId, PredId, VarId};
-use aspire_base::{Diagnostic, Diagnostics, HashMap, IndexVec, Span, StrId};
+use aspire_base::{Diagnostic, Diagnostics, HashMap, Span, StrId};
 use aspire_program::{Symbol, SymbolTable};
 use aspire_syntax::ast::{self, BodyLiteral, LiteralKind, Sign, TermKind, UnOp};
 
 mod body;
-
-/// The grounder's table of predicates.
-#[derive(Clone, Debug, Default)]
-pub struct Preds {
-    index: HashMap<ir::Sig, PredId>,
-    /// The signature of each predicate.
-    pub sigs: IndexVec<PredId, ir::Sig>,
-}
-
-impl Preds {
-    /// The predicate of `sig`, created if new.
-    pub fn intern(&mut self, sig: ir::Sig) -> PredId {
-        if let Some(&p) = self.index.get(&sig) {
-            return p;
-        }
-        let p = self.sigs.push(sig);
-        self.index.insert(sig, p);
-        p
-    }
-    /// The predicate of `sig`, if it exists.
-    pub fn get(&self, sig: ir::Sig) -> Option<PredId> {
-        self.index.get(&sig).copied()
-    }
-    /// Number of predicates.
-    pub fn len(&self) -> usize {
-        self.sigs.len()
-    }
-    /// Whether there are none.
-    pub fn is_empty(&self) -> bool {
-        self.sigs.is_empty()
-    }
-}
 
 /// Directives that do not become rules.
 #[derive(Clone, Debug, Default)]
@@ -559,7 +528,7 @@ impl Lowerer<'_> {
 /// Sets the `globals` of every aggregate and conditional literal in `l`.
 fn set_globals(l: &mut Lit, global: &[bool]) {
     let mut vars = Vec::new();
-    crate::plan::for_each_lit_var(l, &mut |v| {
+    crate::ir::for_each_lit_var(l, &mut |v| {
         if global[v.raw() as usize] && !vars.contains(&v) {
             vars.push(v);
         }

@@ -12,9 +12,9 @@
 //! disjuncts, which are emitted at the fixpoint.
 
 use super::{Rec, RecKind};
-use crate::domain::Domain;
+use crate::instantiate::domain::Domain;
+use crate::ir::preds::Preds;
 use crate::ir::{AggElem, AtomPat, Head, Lit, PredId, Rule, Sig, Term, VarId};
-use crate::rewrite::lower::Preds;
 use aspire_base::{IndexVec, Span};
 use aspire_program::SymbolTable;
 use aspire_syntax::ast::{CmpOp, Sign};
@@ -99,14 +99,14 @@ pub fn split(
     let (plain, constructs): (Vec<&Lit>, Vec<&Lit>) =
         rule.body.iter().partition(|l| !is_recursive(l, open));
     let s: Vec<Lit> = plain.into_iter().cloned().collect();
-    let bound = crate::safety::bound_by(&s);
+    let bound = crate::analyze::safety::bound_by(&s);
     // The instances are registered by the literals that do not need the constructs'
     // values (`X >= 0` after `X = #sum{…}` waits for the value atom).
     let s_dom: Vec<Lit> = s
         .iter()
         .filter(|l| {
             let mut all = true;
-            crate::plan::for_each_lit_var(l, &mut |v| all &= bound.contains(v));
+            crate::ir::for_each_lit_var(l, &mut |v| all &= bound.contains(v));
             all
         })
         .cloned()
@@ -253,7 +253,7 @@ pub fn split(
     let Head::Disjunction(elems) = &main.head else {
         unreachable!("recursive_head holds only for disjunctions")
     };
-    let bound = crate::safety::bound_by(&main.body);
+    let bound = crate::analyze::safety::bound_by(&main.body);
     let key_vars: Vec<VarId> = bound.iter().collect();
     let key: Vec<Term> = key_vars.iter().map(|&v| Term::Var(v)).collect();
     let rec = recs.len() as u32;

@@ -12,8 +12,8 @@
 //!
 //! Invariant: `syms[f.start..f.start + arity(f.pred)]` are the arguments of fact `f`.
 
+use crate::ir::preds::Preds;
 use crate::ir::{PredId, Sig};
-use crate::rewrite::lower::Preds;
 use aspire_base::StrId;
 use aspire_program::{Symbol, SymbolTable};
 use aspire_syntax::ast::{Head, LiteralKind, Sign, Statement, StatementKind, Term, TermKind};
@@ -89,16 +89,6 @@ impl FactStore {
                 .map_or(self.syms.len(), |g| g.start as usize);
             Some((f.pred, &self.syms[f.start as usize..end]))
         })
-    }
-
-    /// Number of stored facts.
-    pub fn len(&self) -> usize {
-        self.facts.len()
-    }
-
-    /// Whether no fact is stored.
-    pub fn is_empty(&self) -> bool {
-        self.facts.is_empty()
     }
 }
 

@@ -3,7 +3,7 @@
 //! When a body literal `p(X, Y)` is joined with `X` already bound, the instantiator looks
 //! up the atoms of `p` whose first argument equals the value of `X`: the index of `p`
 //! with adornment `bf` (bound, free). An [`Index`] maps the values at its bound positions
-//! to the list of atom positions (in the predicate's [`Domain`](crate::domain::Domain))
+//! to the list of atom positions (in the predicate's [`Domain`](crate::instantiate::domain::Domain))
 //! that carry those values. Indexes are built on demand, the first time a plan needs an
 //! adornment, and are brought up to date incrementally before each use
 //! ([`Index::update`]), since domains only grow.
@@ -146,26 +146,10 @@ impl Index {
         &atoms[start..end.max(start)]
     }
 
-    /// Number of distinct keys (for join-order estimates).
+    /// Number of distinct keys.
+    #[cfg(test)]
     pub fn key_count(&self) -> usize {
         self.buckets.len()
-    }
-
-    /// Approximate heap memory in bytes.
-    pub fn memory(&self) -> usize {
-        self.table.capacity() * 5
-            + self.buckets.capacity() * std::mem::size_of::<Bucket>()
-            + self
-                .buckets
-                .iter()
-                .map(|b| {
-                    if b.atoms.spilled() {
-                        b.atoms.capacity() * 4
-                    } else {
-                        0
-                    }
-                })
-                .sum::<usize>()
     }
 }
 

@@ -4,9 +4,9 @@
 //! grounds the parts it is asked for ([`Grounder::ground`]). One call:
 //!
 //! 1. rewrites and lowers the parts' statements ([`crate::rewrite`]) and checks safety
-//!    ([`crate::safety`]); errors stop the call;
-//! 2. orders the rules by gringo's dependency analysis ([`crate::order`]) and
-//!    instantiates its units one after the other ([`crate::fixpoint`]), so that what a
+//!    ([`crate::analyze::safety`]); errors stop the call;
+//! 2. orders the rules by gringo's dependency analysis ([`crate::analyze::order`]) and
+//!    instantiates its units one after the other ([`crate::instantiate::fixpoint`]), so that what a
 //!    unit depends on is complete — a stratified program becomes facts;
 //! 3. instantiates the statements without heads (integrity constraints, `#minimize`,
 //!    `#show t`, `#project`, `#heuristic`, `#edge`) over the complete domains;
@@ -21,12 +21,19 @@
 //! Determinism: everything that reaches the output is produced in input order,
 //! component order or domain order; hash maps are only looked up.
 
-use crate::domain::Domain;
+pub(crate) mod facts;
+pub(crate) mod instances;
+pub(crate) mod part;
+
+pub use part::Part;
+
 use crate::emit::Emitter;
-use crate::fixpoint::{self, Component};
-use crate::instantiate::Cache;
+use crate::instantiate::domain::Domain;
+use crate::instantiate::exec::Cache;
+use crate::instantiate::fixpoint::{self, Component};
+use crate::ir::preds::Preds;
 use crate::ir::{self, Head, Lit, OriginId, PredId, Sig};
-use crate::rewrite::{self, consts::Consts, lower::Directives, lower::Lowerer, lower::Preds};
+use crate::rewrite::{self, consts::Consts, lower::Directives, lower::Lowerer};
 use crate::stats::{GroundStats, RuleStat};
 use crate::stop::{Stop, Stopped, Watch};
 use aspire_base::{Diagnostic, Diagnostics, HashMap, HashSet, IndexVec, Span, StrId};
@@ -54,7 +61,7 @@ pub struct Config {
     /// as a test oracle for the semi-naive machinery). [default: true]
     pub semi_naive: bool,
     /// Do not ground rules whose head atoms nothing observes (no body, no `#show`, no
-    /// other statement reads them; see [`crate::unused`]). Sound for one-shot grounding
+    /// other statement reads them; see [`crate::analyze::unused`]). Sound for one-shot grounding
     /// only; gringo keeps such rules. [default: false]
     pub drop_unused: bool,
 }
@@ -68,25 +75,6 @@ impl Default for Config {
             atom_names: true,
             semi_naive: true,
             drop_unused: false,
-        }
-    }
-}
-
-/// A program part to ground: `base`, or `step(3)`.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Part {
-    /// The part's name.
-    pub name: StrId,
-    /// The values of its parameters.
-    pub args: Vec<Symbol>,
-}
-
-impl Part {
-    /// The part `base` (the statements before any `#program`).
-    pub fn base(symbols: &mut SymbolTable) -> Part {
-        Part {
-            name: symbols.strings_mut().intern("base"),
-            args: Vec::new(),
         }
     }
 }
@@ -141,11 +129,11 @@ pub struct Grounder {
     pub(crate) defined: HashSet<Sig>,
     pub(crate) heads: HashSet<PredId>,
     pub(crate) stats: GroundStats,
-    pub(crate) facts: crate::facts::FactStore,
+    pub(crate) facts: crate::grounder::facts::FactStore,
     /// Whether `#external query(t).` of part `check(t)` was added for `#include <incmode>.`
     incmode: bool,
     /// The calls that grounded several instances of a part as one (each has its own
-    /// part predicate, see [`crate::instances`]).
+    /// part predicate, see [`crate::grounder::instances`]).
     part_calls: u32,
     /// When ground calls stop early.
     stop: Stop,
@@ -181,7 +169,7 @@ impl Grounder {
             defined: HashSet::default(),
             heads: HashSet::default(),
             stats: GroundStats::default(),
-            facts: crate::facts::FactStore::default(),
+            facts: crate::grounder::facts::FactStore::default(),
             incmode: false,
             part_calls: 0,
             stop: Stop::default(),
@@ -361,7 +349,7 @@ impl Grounder {
         let mut rules: Vec<ir::Rule> = Vec::new();
         let mut directives = Directives::default();
         let mut projections = rewrite::project::Projections::default();
-        // The part predicates of this call with their facts (`crate::instances`).
+        // The part predicates of this call with their facts (`crate::grounder::instances`).
         let mut instances: Vec<(PredId, Vec<Vec<Symbol>>)> = Vec::new();
         {
             let mut lw = Lowerer {
@@ -371,10 +359,10 @@ impl Grounder {
                 projections: &mut projections,
                 diags,
             };
-            for group in crate::instances::group(parts) {
+            for group in crate::grounder::instances::group(parts) {
                 let arity = group.args[0].len();
                 // Several instances: one lowering, the parameters ranging over a new
-                // internal predicate (`crate::instances`).
+                // internal predicate (`crate::grounder::instances`).
                 let many = group.args.len() > 1;
                 let part_pred = many.then(|| {
                     self.part_calls += 1;
@@ -396,8 +384,8 @@ impl Grounder {
                     let mut lowerings: Vec<(std::borrow::Cow<'_, ast::Statement>, _)> = Vec::new();
                     if let Some(pred) = part_pred {
                         let names: Vec<StrId> = s.params.iter().map(|p| p.name).collect();
-                        let one = if crate::instances::mentions(&s.stmt.kind, &names) {
-                            crate::instances::with_part_literal(&s.stmt, pred, &names)
+                        let one = if crate::grounder::instances::mentions(&s.stmt.kind, &names) {
+                            crate::grounder::instances::with_part_literal(&s.stmt, pred, &names)
                         } else if matches!(s.stmt.kind, ast::StatementKind::CrRule(_)) {
                             None
                         } else {
@@ -440,7 +428,7 @@ impl Grounder {
             }
         }
         for rule in &rules {
-            let bad = crate::safety::unsafe_vars(rule);
+            let bad = crate::analyze::safety::unsafe_vars(rule);
             if bad.is_empty() {
                 continue;
             }
@@ -503,7 +491,7 @@ impl Grounder {
         }
 
         if self.config.drop_unused {
-            let drop = crate::unused::droppable(
+            let drop = crate::analyze::unused::droppable(
                 &rules,
                 &self.preds.sigs,
                 &self.show_sigs,
@@ -517,7 +505,7 @@ impl Grounder {
         }
 
         // 2. Components in topological order, then 3. the statements without heads.
-        let (components, headless) = crate::order::components(&rules, symbols);
+        let (components, headless) = crate::analyze::order::components(&rules, symbols);
         let watch = Watch::new(self.stop.clone());
         let mut ctx = fixpoint::Ctx {
             domains: &mut self.domains,
@@ -612,7 +600,7 @@ impl Grounder {
                 })
             });
             if let Some(t) = found {
-                let printer = crate::display::Printer {
+                let printer = crate::ir::display::Printer {
                     symbols,
                     preds: &self.preds,
                     vars: &r.vars,
@@ -650,7 +638,7 @@ impl Grounder {
         diags: &mut Diagnostics,
     ) {
         for r in rules {
-            let printer = crate::display::Printer {
+            let printer = crate::ir::display::Printer {
                 symbols,
                 preds: &self.preds,
                 vars: &r.vars,

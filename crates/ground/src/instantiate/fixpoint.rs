@@ -13,29 +13,29 @@
 //!
 //! so every combination of atoms that includes at least one new atom is joined exactly
 //! once (ascent's `Delta`/`Total` versions, datafrog's `recent`/`stable`). Atoms a rule
-//! derives while it runs are *pending* (buffered, see [`crate::head`]) and become
+//! derives while it runs are *pending* (buffered, see [`crate::head::plan`]) and become
 //! visible after its flush; a rule's first evaluation simply sees every slot as delta.
 //! Slots over lower components never grow again, so their rules run once.
 //!
 //! Invariant: after [`component`] returns, no rule of the component has an
 //! instance that it has not produced.
 
-use crate::domain::Domain;
+use crate::aggregate::recursive::{self, Rec, RecKind, Tables};
 use crate::emit::Emitter;
-use crate::head::{ElemPlan, HeadPlan};
-use crate::instantiate::{Cache, Exec};
+use crate::head::pending::Pending;
+use crate::head::plan::{ElemPlan, HeadPlan};
+use crate::instantiate::domain::Domain;
+use crate::instantiate::exec::{Cache, Exec};
+use crate::instantiate::pattern::VarSet;
+use crate::instantiate::plan::{self, PlanCtx};
+use crate::ir::preds::Preds;
 use crate::ir::{self, Head, Lit, PredId};
-use crate::pattern::VarSet;
-use crate::pending::Pending;
-use crate::plan::{self, PlanCtx};
-use crate::recursive::{self, Rec, RecKind, Tables};
-use crate::rewrite::lower::Preds;
 use crate::stop::Watch;
 use aspire_base::{Diagnostic, Diagnostics, HashSet, IndexVec, Span};
 use aspire_program::{Symbol, SymbolTable};
 use aspire_syntax::ast::Sign;
 
-/// A unit of instantiation (see [`crate::order`]): the predicates that are open while
+/// A unit of instantiation (see [`crate::analyze::order`]): the predicates that are open while
 /// it runs and its rules (indices into the call's rules).
 #[derive(Clone, Debug, Default)]
 pub struct Component {
@@ -128,7 +128,7 @@ impl RuleState {
 /// component (their domains are not complete while it runs).
 pub fn component(ctx: &mut Ctx<'_>, comp: &Component, rules: &[ir::Rule], open: &mut Vec<bool>) {
     // Aggregates, conditions and disjunctions over the component's own predicates are
-    // split into accumulating rules (see `crate::recursive`).
+    // split into accumulating rules (see `crate::aggregate::recursive`).
     let mut local: Vec<ir::Rule> = Vec::with_capacity(comp.rules.len());
     // The predicates each local rule reads as complete (those of its original rule).
     let mut local_closed: Vec<&[PredId]> = Vec::with_capacity(comp.rules.len());
@@ -320,8 +320,8 @@ fn evaluate(
     };
     let mut count = 0u64;
     // Instances that differ only in singleton variables are emitted once.
-    let key_vars = crate::dedupe::key_vars(rule);
-    let mut seen = crate::dedupe::Seen::default();
+    let key_vars = crate::instantiate::dedupe::key_vars(rule);
+    let mut seen = crate::instantiate::dedupe::Seen::default();
     ex.run(&plan.steps, 0, &mut |ex| {
         if let Some(vars) = &key_vars
             && !seen.insert(vars, &ex.binding, &ex.body)

@@ -1,7 +1,7 @@
 //! The safety check: every variable must be bound by the body.
 //!
 //! A variable is *safe* if the body binds it (DESIGN.md §4.2, clingo's notion): a
-//! positive literal binds the variables it can match ([`crate::pattern`]: plain
+//! positive literal binds the variables it can match ([`crate::instantiate::pattern`]: plain
 //! occurrences, function arguments, linear terms `2*X+1`), an equality `X = t` binds a
 //! side when the other side is bound, an interval `X = l..u` binds `X` once `l` and `u`
 //! are bound, and an assignment aggregate `N = #count{…}` binds `N` once its other
@@ -17,9 +17,9 @@
 //! u.lp:1:3-4: note: 'X' is unsafe
 //! ```
 
+use crate::instantiate::pattern::{self, VarSet};
+use crate::ir::for_each_lit_var;
 use crate::ir::{Head, Lit, Rule, Term, VarId};
-use crate::pattern::{self, VarSet};
-use crate::plan::for_each_lit_var;
 use aspire_syntax::ast::{CmpOp, Sign};
 
 /// The unsafe variables of `rule`, in order of first occurrence.

@@ -20,7 +20,7 @@
 //! for an assignment one `#val_A(G, v)` per value the elements collected so far allow.
 //! Value atoms are never facts while the fixpoint runs. When it is reached, each value
 //! atom gets its definition from the final elements (the encodings of
-//! [`crate::aggregate`]); one that cannot hold gets none and is false. A conditional
+//! [`crate::aggregate::collect`]); one that cannot hold gets none and is false. A conditional
 //! literal is handled the same way (its value atom is the conjunction over its
 //! elements), and so is a disjunction whose conditions are recursive: its elements are
 //! collected per instance (deriving their atoms as they are found) and the ground
@@ -29,32 +29,25 @@
 //! Invariant: every instance registered in `#dom_A` has an entry in its construct's
 //! table before any element of it is accumulated.
 
-use crate::aggregate::Collector;
-use crate::domain::Domain;
+use crate::aggregate::collect::Collector;
 use crate::emit::{Emitter, Tri};
-use crate::eval;
-use crate::instantiate::{Cache, Exec};
+use crate::head::pending::Pending;
+use crate::instantiate::domain::Domain;
+use crate::instantiate::eval;
+use crate::instantiate::exec::{Cache, Exec};
+use crate::instantiate::pattern::VarSet;
+use crate::instantiate::plan::PlanCtx;
 use crate::ir::{Aggregate, CondLit, HeadElem, PredId, VarId};
-use crate::pattern::VarSet;
-use crate::pending::Pending;
-use crate::plan::PlanCtx;
 use crate::stop::Watch;
 use aspire_base::{HashMap, HashSet, IndexVec, Span};
 use aspire_program::{AtomLit, HeadKind, Symbol, SymbolTable};
 use aspire_syntax::ast::{CmpOp, Sign};
 use smallvec::SmallVec;
 
+pub(crate) mod acc;
 mod split;
-pub use split::{Tables, mentions_open, needs_split, split};
-
-/// A key: the values of a construct's global variables.
-pub type Key = SmallVec<[Symbol; 4]>;
-
-/// A ground disjunct literal: sign, predicate and arguments.
-pub type GroundLit = (Sign, PredId, Vec<Symbol>);
-
-/// A ground disjunct: its condition and its conjunction of literals.
-pub type GroundElem = (Vec<AtomLit>, Vec<GroundLit>);
+use acc::{Acc, GroundElem, Key};
+pub use split::{Tables, needs_split, split};
 
 /// What a construct is.
 #[derive(Clone, Debug)]
@@ -70,54 +63,6 @@ pub enum RecKind {
     Cond(CondLit),
     /// A disjunctive head.
     Disj(Vec<HeadElem>),
-}
-
-/// An element instance waiting to be added to its construct.
-#[derive(Clone, Debug)]
-pub enum Acc {
-    /// A new instance (with its ground body for disjunctions).
-    Register {
-        /// Construct.
-        rec: u32,
-        /// Instance.
-        key: Key,
-        /// Ground body.
-        body: Vec<AtomLit>,
-    },
-    /// An aggregate element.
-    Agg {
-        /// Construct.
-        rec: u32,
-        /// Instance.
-        key: Key,
-        /// Tuple.
-        tuple: Vec<Symbol>,
-        /// Condition.
-        cond: Vec<AtomLit>,
-    },
-    /// A conditional literal element: its condition and the binding after it (the
-    /// literal part is decided at the fixpoint).
-    Cond {
-        /// Construct.
-        rec: u32,
-        /// Instance.
-        key: Key,
-        /// Condition.
-        cond: Vec<AtomLit>,
-        /// The binding of the element instance.
-        binding: Vec<Symbol>,
-    },
-    /// A disjunct.
-    Disj {
-        /// Construct.
-        rec: u32,
-        /// Instance.
-        key: Key,
-        /// Condition.
-        cond: Vec<AtomLit>,
-        /// Its literals.
-        lits: Vec<GroundLit>,
-    },
 }
 
 #[derive(Debug, Default)]
@@ -487,7 +432,7 @@ pub fn finish(
                     for &v in key_vars.iter() {
                         start.insert(v);
                     }
-                    let inner = crate::safety::bound_from(&c.cond, &start);
+                    let inner = crate::analyze::safety::bound_from(&c.cond, &start);
                     // The unit's own predicates are complete now; those of later units
                     // are not (`not p` over them stays a literal).
                     let mut open = vec![false; domains.len()];
@@ -499,7 +444,8 @@ pub fn finish(
                         slot_sizes: &[],
                         open: &open,
                     };
-                    let Some(lit_plan) = crate::plan::literal_plan(c, &inner, &mut pc) else {
+                    let Some(lit_plan) = crate::instantiate::plan::literal_plan(c, &inner, &mut pc)
+                    else {
                         continue;
                     };
                     for d in domains.iter_mut() {
@@ -521,7 +467,7 @@ pub fn finish(
                         };
                         let lit = ex.literal_part(&lit_plan);
                         let elem = element(em, cond, lit);
-                        acc = crate::decide::and(acc, elem);
+                        acc = crate::emit::and(acc, elem);
                         if acc == Tri::False {
                             break;
                         }

@@ -13,9 +13,9 @@
 //! of the possible range for sums (as gringo), each possible weight better than the
 //! certain extremum for `#min`/`#max`.
 
-use crate::aggregate::Collector;
-use crate::emit::{Emitter, Tri};
-use crate::eval;
+use crate::aggregate::collect::{Collector, allowed_intervals};
+use crate::emit::{Emitter, Tri, and, or};
+use crate::instantiate::eval;
 use aspire_program::{AtomLit, Symbol, SymbolTable, Weight};
 use aspire_syntax::ast::{AggregateFunction, CmpOp};
 
@@ -189,75 +189,6 @@ impl Collector {
             let not_w = em.not(w);
             or(s, not_w, em)
         }
-    }
-}
-
-/// The conjunction of two conditions.
-pub fn and(a: Tri, b: Tri) -> Tri {
-    match (a, b) {
-        (Tri::False, _) | (_, Tri::False) => Tri::False,
-        (Tri::True, x) | (x, Tri::True) => x,
-        (Tri::Lits(mut x), Tri::Lits(y)) => {
-            x.extend(y);
-            Tri::Lits(x)
-        }
-    }
-}
-
-/// The values (as inclusive intervals, `None` for unbounded) allowed by `guards` for a
-/// sum or count; empty if none.
-pub(crate) fn allowed_intervals(
-    guards: &[(CmpOp, Symbol)],
-) -> Vec<(Option<Weight>, Option<Weight>)> {
-    let mut set: Vec<(Option<Weight>, Option<Weight>)> = vec![(None, None)];
-    for &(op, b) in guards {
-        let pieces: Vec<(Option<Weight>, Option<Weight>)> = match b.as_int().map(Weight::from) {
-            None => {
-                // Integers are above #inf and below other non-integers.
-                let above = b != Symbol::INF;
-                let all = match op {
-                    CmpOp::Lt | CmpOp::Le | CmpOp::Ne => above,
-                    CmpOp::Gt | CmpOp::Ge => !above,
-                    CmpOp::Eq => false,
-                };
-                if all { vec![(None, None)] } else { Vec::new() }
-            }
-            Some(k) => match op {
-                CmpOp::Eq => vec![(Some(k), Some(k))],
-                CmpOp::Ne => vec![(None, Some(k - 1)), (Some(k + 1), None)],
-                CmpOp::Lt => vec![(None, Some(k - 1))],
-                CmpOp::Le => vec![(None, Some(k))],
-                CmpOp::Gt => vec![(Some(k + 1), None)],
-                CmpOp::Ge => vec![(Some(k), None)],
-            },
-        };
-        let mut next = Vec::new();
-        for &(a, b) in &set {
-            for &(c, d) in &pieces {
-                let lo = match (a, c) {
-                    (Some(x), Some(y)) => Some(x.max(y)),
-                    (x, None) | (None, x) => x,
-                };
-                let hi = match (b, d) {
-                    (Some(x), Some(y)) => Some(x.min(y)),
-                    (x, None) | (None, x) => x,
-                };
-                if lo.zip(hi).is_none_or(|(l, h)| l <= h) {
-                    next.push((lo, hi));
-                }
-            }
-        }
-        set = next;
-    }
-    set
-}
-
-/// The disjunction of two conditions.
-pub fn or(a: Tri, b: Tri, em: &mut Emitter) -> Tri {
-    match (a, b) {
-        (Tri::True, _) | (_, Tri::True) => Tri::True,
-        (Tri::False, x) | (x, Tri::False) => x,
-        (Tri::Lits(x), Tri::Lits(y)) => Tri::lit(em.disj(&[x.to_vec(), y.to_vec()])),
     }
 }
 

@@ -26,7 +26,7 @@
 //! deterministic.
 
 use crate::emit::{Emitter, Tri};
-use crate::eval;
+use crate::instantiate::eval;
 use aspire_base::HashMap;
 use aspire_program::{AtomLit, Symbol, SymbolTable, Weight};
 use aspire_syntax::ast::{AggregateFunction, CmpOp};
@@ -228,7 +228,7 @@ impl Collector {
             }
             _ => {
                 let (lo, hi) = self.range();
-                crate::decide::allowed_intervals(guards)
+                allowed_intervals(guards)
                     .into_iter()
                     .any(|(a, b)| a.is_none_or(|a| a <= hi) && b.is_none_or(|b| lo <= b))
             }
@@ -328,6 +328,54 @@ impl Collector {
         (certain, poss)
     }
 }
+/// The values (as inclusive intervals, `None` for unbounded) allowed by `guards` for a
+/// sum or count; empty if none.
+pub(crate) fn allowed_intervals(
+    guards: &[(CmpOp, Symbol)],
+) -> Vec<(Option<Weight>, Option<Weight>)> {
+    let mut set: Vec<(Option<Weight>, Option<Weight>)> = vec![(None, None)];
+    for &(op, b) in guards {
+        let pieces: Vec<(Option<Weight>, Option<Weight>)> = match b.as_int().map(Weight::from) {
+            None => {
+                // Integers are above #inf and below other non-integers.
+                let above = b != Symbol::INF;
+                let all = match op {
+                    CmpOp::Lt | CmpOp::Le | CmpOp::Ne => above,
+                    CmpOp::Gt | CmpOp::Ge => !above,
+                    CmpOp::Eq => false,
+                };
+                if all { vec![(None, None)] } else { Vec::new() }
+            }
+            Some(k) => match op {
+                CmpOp::Eq => vec![(Some(k), Some(k))],
+                CmpOp::Ne => vec![(None, Some(k - 1)), (Some(k + 1), None)],
+                CmpOp::Lt => vec![(None, Some(k - 1))],
+                CmpOp::Le => vec![(None, Some(k))],
+                CmpOp::Gt => vec![(Some(k + 1), None)],
+                CmpOp::Ge => vec![(Some(k), None)],
+            },
+        };
+        let mut next = Vec::new();
+        for &(a, b) in &set {
+            for &(c, d) in &pieces {
+                let lo = match (a, c) {
+                    (Some(x), Some(y)) => Some(x.max(y)),
+                    (x, None) | (None, x) => x,
+                };
+                let hi = match (b, d) {
+                    (Some(x), Some(y)) => Some(x.min(y)),
+                    (x, None) | (None, x) => x,
+                };
+                if lo.zip(hi).is_none_or(|(l, h)| l <= h) {
+                    next.push((lo, hi));
+                }
+            }
+        }
+        set = next;
+    }
+    set
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -3,7 +3,7 @@
 //! clingo's semantics (Gebser et al., "Abstract Gringo", TPLP 2015, section 4) makes an
 //! aggregate true in the reduct check of a candidate answer set `M` for a subset `H`
 //! iff it holds both in `H` and in `M`. For monotone and convex aggregates with positive
-//! weights, the weight-atom encodings of [`crate::aggregate`] are exact: a weight atom
+//! weights, the weight-atom encodings of [`crate::aggregate::collect`] are exact: a weight atom
 //! over the elements for the lower bound (true in `H`) and `not` of one for the upper
 //! bound (decided by `M`). Non-convex ones (`!=`) and sums with negative weights need
 //! to see an element that is *false in `H`*, which gringo expresses with one atom per
@@ -17,13 +17,13 @@
 //! not. Each allowed interval of the aggregate's value is then a conjunction of weight
 //! atoms over `p`s and `e`s, and `x` is defined by their disjunction.
 //!
-//! Invariant: only recursive constructs use this encoding ([`crate::recursive`]); in
+//! Invariant: only recursive constructs use this encoding ([`crate::aggregate::recursive`]); in
 //! place aggregates over complete domains do not need it.
 
-use crate::aggregate::Collector;
-use crate::decide::{allowed_intervals, and, or};
-use crate::emit::{Emitter, Tri};
-use crate::eval;
+use crate::aggregate::collect::{Collector, allowed_intervals};
+
+use crate::emit::{Emitter, Tri, and, or};
+use crate::instantiate::eval;
 use aspire_program::{Atom, AtomLit, HeadKind, Symbol, SymbolTable, Weight};
 use aspire_syntax::ast::{AggregateFunction, CmpOp};
 use smallvec::SmallVec;

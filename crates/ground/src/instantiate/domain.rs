@@ -21,7 +21,7 @@
 //! Invariants: `args.len() == arity * len`; the table holds exactly the positions
 //! `0..len`; positions never move; a number, once assigned, never changes.
 
-use crate::index::{Index, Positions, hash_symbols};
+use crate::instantiate::index::{Index, Positions, hash_symbols};
 use crate::ir::Sig;
 use aspire_program::{Atom, Symbol};
 use hashbrown::HashTable;
@@ -86,11 +86,6 @@ impl Domain {
     #[inline]
     pub fn len(&self) -> u32 {
         self.fact.len() as u32
-    }
-
-    /// Whether no atom was derived.
-    pub fn is_empty(&self) -> bool {
-        self.fact.is_empty()
     }
 
     /// The arguments of the atom at `pos`.
@@ -236,6 +231,7 @@ impl Domain {
     }
 
     /// The reserved number of an underived atom, if any.
+    #[cfg(test)]
     pub fn reserved(&self, args: &[Symbol]) -> Option<Atom> {
         let r = self.reserved.borrow();
         if r.numbers.is_empty() {
@@ -290,15 +286,6 @@ impl Domain {
     #[inline]
     pub fn get_index(&self, id: IndexId) -> &Index {
         &self.indexes[id]
-    }
-
-    /// Approximate heap memory in bytes.
-    pub fn memory(&self) -> usize {
-        self.args.capacity() * 8
-            + self.table.capacity() * 5
-            + self.fact.capacity()
-            + self.numbers.capacity() * 4
-            + self.indexes.iter().map(Index::memory).sum::<usize>()
     }
 }
 

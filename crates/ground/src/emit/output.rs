@@ -138,7 +138,7 @@ impl Grounder {
 
 /// Whether `sig` is one of the grounder's own predicates (a name with `#`, which no
 /// program can write: aggregates' and conditions' helpers, the part predicates of
-/// [`crate::instances`]). They are never shown, and their facts are not the program's.
+/// [`crate::grounder::instances`]). They are never shown, and their facts are not the program's.
 fn internal(sig: Sig, symbols: &SymbolTable) -> bool {
     symbols.str(sig.name).starts_with('#')
 }

@@ -1,4 +1,4 @@
-//! The join executor: runs a [`Plan`](crate::plan::Plan) and hands every instance to a continuation.
+//! The join executor: runs a [`Plan`](crate::instantiate::plan::Plan) and hands every instance to a continuation.
 //!
 //! [`Exec::run`] is a nested-loop join, one level per step (gringo's `Instantiator`
 //! with one `Binder` per body literal). A scan binds variables from each matching atom
@@ -11,23 +11,23 @@
 //!   prunes the instance when `a` is a fact; otherwise it adds `not a` (reserving a
 //!   number for `a` if it was not derived yet);
 //! - aggregates and conditional literals over complete predicates are evaluated in place
-//!   ([`aggregate`](crate::aggregate)): true adds nothing, false prunes, undecided adds
+//!   ([`aggregate`](crate::aggregate::collect)): true adds nothing, false prunes, undecided adds
 //!   the literals of their encoding;
 //! - an undefined operation (`1/0`, `a+1`) prunes the instance and is remembered for
 //!   clingo's `info: operation undefined` message.
 //!
 //! Domains are only read while a plan runs (the planner prepared the indexes); derived
-//! head atoms go to a [`Pending`](crate::pending::Pending) buffer that the caller flushes afterwards. This is
+//! head atoms go to a [`Pending`](crate::head::pending::Pending) buffer that the caller flushes afterwards. This is
 //! what makes the semi-naive ranges exact: an evaluation never sees the atoms it derives.
 
-use crate::aggregate::Collector;
-use crate::domain::Domain;
+use crate::aggregate::collect::Collector;
 use crate::emit::{Emitter, Tri};
-use crate::eval::{self, compare};
-use crate::index::Index;
+use crate::instantiate::domain::Domain;
+use crate::instantiate::eval::{self, compare};
+use crate::instantiate::index::Index;
+use crate::instantiate::pattern::{Pat, matches};
+use crate::instantiate::plan::{AggPlan, CondPlan, Step};
 use crate::ir::{PredId, Term};
-use crate::pattern::{Pat, matches};
-use crate::plan::{AggPlan, CondPlan, Step};
 use crate::stop::Watch;
 use aspire_base::{HashMap, HashSet, IndexVec, Span};
 use aspire_program::{AtomLit, Symbol, SymbolTable};
@@ -476,7 +476,7 @@ impl<'a> Exec<'a> {
                     }
                 }
             };
-            acc = crate::decide::and(std::mem::replace(&mut acc, Tri::True), elem);
+            acc = crate::emit::and(std::mem::replace(&mut acc, Tri::True), elem);
         });
         self.cache.tests.insert(key, acc.clone());
         acc
@@ -484,7 +484,7 @@ impl<'a> Exec<'a> {
 
     /// The truth of a conditional literal's literal part under the binding: the
     /// disjunction over the instances of its plan.
-    pub fn literal_part(&mut self, plans: &[crate::plan::Plan]) -> Tri {
+    pub fn literal_part(&mut self, plans: &[crate::instantiate::plan::Plan]) -> Tri {
         let mark = self.body.len();
         let mut conds: Vec<Vec<AtomLit>> = Vec::new();
         let mut certain = false;

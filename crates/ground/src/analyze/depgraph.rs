@@ -31,16 +31,6 @@ impl Graph {
         }
     }
 
-    /// Number of nodes.
-    pub fn len(&self) -> usize {
-        self.succ.len()
-    }
-
-    /// Whether the graph has no nodes.
-    pub fn is_empty(&self) -> bool {
-        self.succ.is_empty()
-    }
-
     /// Adds the edge `from → to`: `from` depends on `to`.
     pub fn add_edge(&mut self, from: u32, to: u32) {
         self.succ[from as usize].push(to);

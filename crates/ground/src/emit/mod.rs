@@ -20,7 +20,9 @@
 //! Invariants: every atom in `program` is `<= next_atom`; a fact that has a number has
 //! its fact rule in some emitted program.
 
-use crate::domain::Domain;
+pub(crate) mod output;
+
+use crate::instantiate::domain::Domain;
 use aspire_base::HashMap;
 use aspire_program::{
     Atom, AtomLit, Body, Edge, GroundProgram, HeadKind, Heuristic, HeuristicModifier, Rule, Symbol,
@@ -373,6 +375,27 @@ impl Emitter {
             };
             self.program.add_output(e.symbol, cond);
         }
+    }
+}
+
+/// The conjunction of two conditions.
+pub fn and(a: Tri, b: Tri) -> Tri {
+    match (a, b) {
+        (Tri::False, _) | (_, Tri::False) => Tri::False,
+        (Tri::True, x) | (x, Tri::True) => x,
+        (Tri::Lits(mut x), Tri::Lits(y)) => {
+            x.extend(y);
+            Tri::Lits(x)
+        }
+    }
+}
+
+/// The disjunction of two conditions.
+pub fn or(a: Tri, b: Tri, em: &mut Emitter) -> Tri {
+    match (a, b) {
+        (Tri::True, _) | (_, Tri::True) => Tri::True,
+        (Tri::False, x) | (x, Tri::False) => x,
+        (Tri::Lits(x), Tri::Lits(y)) => Tri::lit(em.disj(&[x.to_vec(), y.to_vec()])),
     }
 }
 

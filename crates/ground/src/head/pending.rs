@@ -18,10 +18,10 @@
 //!
 //! Invariant: after a flush every non-fact atom of a domain has a number.
 
-use crate::domain::Domain;
+use crate::aggregate::recursive::acc::Acc;
 use crate::emit::Emitter;
+use crate::instantiate::domain::Domain;
 use crate::ir::PredId;
-use crate::recursive::Acc;
 use aspire_base::IndexVec;
 use aspire_program::{Atom, AtomLit, ExternalValue, HeadKind, Symbol};
 use aspire_syntax::ast::Sign;
@@ -76,7 +76,7 @@ impl Pending {
     }
 
     fn fact_hash(pred: PredId, args: &[Symbol]) -> u64 {
-        crate::index::hash_symbols(
+        crate::instantiate::index::hash_symbols(
             std::iter::once(Symbol::int(pred.raw() as i32)).chain(args.iter().copied()),
         )
     }
@@ -114,7 +114,11 @@ impl Pending {
 
     /// Buffers the disjunction `elems :- body` (each element a condition and a
     /// conjunction of literals).
-    pub fn push_disjunction(&mut self, body: &[AtomLit], elems: &[crate::recursive::GroundElem]) {
+    pub fn push_disjunction(
+        &mut self,
+        body: &[AtomLit],
+        elems: &[crate::aggregate::recursive::acc::GroundElem],
+    ) {
         let b = self.push_lits(body);
         let h0 = self.heads.len() as u32;
         for (g, (cond, lits)) in elems.iter().enumerate() {

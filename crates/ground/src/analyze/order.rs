@@ -13,7 +13,7 @@
 //!    head atoms — `q(Y,b)` depends on `q(b,X)`, `q(1)` does not depend on `q(2)`;
 //! 2. the strongly connected components of that graph, dependencies first (the
 //!    *negative* components), found by gringo's variant of Tarjan's algorithm
-//!    ([`crate::depgraph`]), with the edges of a node in gringo's order: its body
+//!    ([`crate::analyze::depgraph`]), with the edges of a node in gringo's order: its body
 //!    occurrences from the last to the first, each with its definers in input order;
 //! 3. inside each, the components of its *positive* edges only, again dependencies
 //!    first. These are the units the grounder instantiates to a fixpoint, one after the
@@ -44,8 +44,8 @@
 //! unit it depends on, except for negative edges inside one negative component; the
 //! order depends only on the rule order.
 
-use crate::depgraph::Graph;
-use crate::fixpoint::Component;
+use crate::analyze::depgraph::Graph;
+use crate::instantiate::fixpoint::Component;
 use crate::ir::{self, Head, Lit, OriginId, PredId, Term, VarId};
 use aspire_base::HashMap;
 use aspire_program::{Symbol, SymbolRef, SymbolTable};

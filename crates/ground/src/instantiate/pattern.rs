@@ -19,7 +19,7 @@
 //! value in the binding array; a failed match may leave garbage in those slots, which is
 //! harmless because the plan never reads a variable before the step that binds it.
 
-use crate::eval;
+use crate::instantiate::eval;
 use crate::ir::{Term, VarId};
 use aspire_base::StrId;
 use aspire_program::{Symbol, SymbolRef, SymbolTable};
@@ -50,15 +50,6 @@ impl VarSet {
         let was = self.0[i / 64] & (1 << (i % 64)) != 0;
         self.0[i / 64] |= 1 << (i % 64);
         !was
-    }
-    /// Adds every variable of `other`.
-    pub fn union_with(&mut self, other: &VarSet) {
-        if self.0.len() < other.0.len() {
-            self.0.resize(other.0.len(), 0);
-        }
-        for (a, b) in self.0.iter_mut().zip(other.0.iter()) {
-            *a |= b;
-        }
     }
     /// Whether every variable of `term` is in the set.
     pub fn covers(&self, term: &Term) -> bool {
@@ -97,13 +88,6 @@ pub enum Pat {
     /// `-p` with `p` a pattern: the symbol is negated (integer or classical sign), then
     /// matched against `p`.
     Neg(Box<Pat>),
-}
-
-impl Pat {
-    /// Whether the pattern is a plain comparison (binds nothing).
-    pub fn is_eq(&self) -> bool {
-        matches!(self, Pat::Eq(_))
-    }
 }
 
 /// Compiles `term` into a pattern, given the variables `bound` before it; on success

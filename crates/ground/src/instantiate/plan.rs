@@ -15,7 +15,7 @@
 //!    it is what avoids gringo's join-order cliffs (the bench README's jointrap and
 //!    pythag families).
 //!
-//! A positive literal with bound positions reads through the [`Index`](crate::index)
+//! A positive literal with bound positions reads through the [`Index`](crate::instantiate::index)
 //! with that adornment, which the planner creates on demand. Each top-level positive
 //! literal of the rule has a *slot*: the executor gives each slot the range of domain
 //! positions it reads in the current semi-naive version (old, delta or all).
@@ -24,11 +24,11 @@
 //! initial binding); if some literal can never be scheduled, [`plan`] returns `None`,
 //! which the safety check has already reported as unsafe variables.
 
-use crate::domain::{Domain, IndexId};
-use crate::index::Positions;
-use crate::ir::{AggGuard, Aggregate, CondLit, Lit, PredId, Term, VarId};
-use crate::pattern::{self, Pat, VarSet};
-use aspire_base::{IndexVec, Span};
+use crate::instantiate::domain::{Domain, IndexId};
+use crate::instantiate::index::Positions;
+use crate::instantiate::pattern::{self, Pat, VarSet};
+use crate::ir::{AggGuard, Aggregate, CondLit, Lit, PredId, Term, VarId, for_each_lit_var};
+use aspire_base::IndexVec;
 use aspire_syntax::ast::{CmpOp, Sign};
 
 /// One step of a plan.
@@ -46,8 +46,6 @@ pub enum Step {
         key: Vec<Term>,
         /// The other arguments as patterns, with their positions.
         pats: Vec<(u32, Pat)>,
-        /// Where the literal is (for undefined-operation messages).
-        span: Span,
     },
     /// A positive literal whose arguments are all bound: look the atom up.
     Lookup {
@@ -390,40 +388,6 @@ fn lit_mentions(lit: &Lit, v: VarId) -> bool {
     found
 }
 
-/// Calls `f` on every variable occurrence of `lit` (descending into aggregates and
-/// conditional literals).
-pub fn for_each_lit_var(lit: &Lit, f: &mut impl FnMut(VarId)) {
-    match lit {
-        Lit::Atom { atom, .. } => atom.args.iter().for_each(|t| t.for_each_var(f)),
-        Lit::Cmp { lhs, rhs, .. } => {
-            lhs.for_each_var(f);
-            rhs.for_each_var(f);
-        }
-        Lit::Range { lhs, lo, hi, .. } => {
-            lhs.for_each_var(f);
-            lo.for_each_var(f);
-            hi.for_each_var(f);
-        }
-        Lit::Bool(_) => {}
-        Lit::Agg(a) => {
-            for g in &a.guards {
-                g.term.for_each_var(f);
-            }
-            for e in &a.elems {
-                e.terms.iter().for_each(|t| t.for_each_var(f));
-                e.cond.iter().for_each(|l| for_each_lit_var(l, f));
-            }
-        }
-        Lit::Cond(c) => {
-            for (l, ext) in &c.alts {
-                for_each_lit_var(l, f);
-                ext.iter().for_each(|l| for_each_lit_var(l, f));
-            }
-            c.cond.iter().for_each(|l| for_each_lit_var(l, f));
-        }
-    }
-}
-
 /// The score of `lit` as the next generator (smaller is better), if it can generate.
 fn generator_score(
     lit: &Lit,
@@ -479,7 +443,7 @@ fn generator(
     ctx: &mut PlanCtx<'_>,
 ) -> Option<Step> {
     match lit {
-        Lit::Atom { atom, span, .. } => {
+        Lit::Atom { atom, .. } => {
             let before = bound.clone();
             let mut positions = Positions::new();
             let mut key = Vec::new();
@@ -503,7 +467,6 @@ fn generator(
                 index,
                 key,
                 pats,
-                span: *span,
             })
         }
         Lit::Range { lhs, lo, hi, .. } => Some(Step::Range {
@@ -518,7 +481,7 @@ fn generator(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::domain::Domain;
+    use crate::instantiate::domain::Domain;
     use crate::testutil::lower;
     use aspire_program::Symbol;
 

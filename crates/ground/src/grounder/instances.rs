@@ -44,7 +44,7 @@ pub struct Group {
 
 /// Groups the requested parts by name and number of arguments, in the order of their
 /// first request (a part without parameters, or asked for once, is a group of one).
-pub fn group(parts: &[crate::grounder::Part]) -> Vec<Group> {
+pub fn group(parts: &[crate::grounder::part::Part]) -> Vec<Group> {
     let mut groups: Vec<Group> = Vec::new();
     for p in parts {
         let same = groups
@@ -141,7 +141,7 @@ fn part_literal(name: StrId, params: &[StrId], span: Span) -> BodyLiteral {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::grounder::Part;
+    use crate::grounder::part::Part;
     use aspire_program::SymbolTable;
 
     #[test]

@@ -1,13 +1,17 @@
-//! Printing the grounder's non-ground rules (for messages and debugging dumps).
+//! Printing the grounder's non-ground terms and rules (for messages and tests).
 //!
 //! Terms print as gringo prints them in its messages: binary operations in parentheses
 //! (`(X+1)`), absolute values as `|X|`, variables by their source names. Rules print in
-//! source syntax, so `--dump` output after the rewrite passes can be read as a program.
+//! source syntax (for the rewrite passes' tests), so they can be read as a program.
 
-use crate::ir::{Head, Lit, Rule, Term};
-use crate::rewrite::lower::Preds;
+use crate::ir::Term;
+use crate::ir::preds::Preds;
+#[cfg(test)]
+use crate::ir::{Head, Lit, Rule};
 use aspire_program::SymbolTable;
-use aspire_syntax::ast::{AggregateFunction, BinOp, Sign, UnOp};
+#[cfg(test)]
+use aspire_syntax::ast::{AggregateFunction, Sign};
+use aspire_syntax::ast::{BinOp, UnOp};
 use std::fmt::Write;
 
 /// Prints IR terms, atoms and rules.
@@ -108,6 +112,7 @@ impl Printer<'_> {
     }
 
     /// A body literal.
+    #[cfg(test)]
     pub fn lit(&self, l: &Lit, out: &mut String) {
         match l {
             Lit::Atom { sign, atom, .. } => {
@@ -171,6 +176,7 @@ impl Printer<'_> {
         }
     }
 
+    #[cfg(test)]
     fn lits(&self, ls: &[Lit], out: &mut String) {
         for (i, l) in ls.iter().enumerate() {
             if i > 0 {
@@ -181,6 +187,7 @@ impl Printer<'_> {
     }
 
     /// A whole rule.
+    #[cfg(test)]
     pub fn rule(&self, r: &Rule, out: &mut String) {
         match &r.head {
             Head::Constraint => {}
@@ -269,6 +276,7 @@ impl Printer<'_> {
     }
 }
 
+#[cfg(test)]
 fn sign_str(s: Sign) -> &'static str {
     match s {
         Sign::Pos => "",

@@ -3,16 +3,16 @@
 //! For each instance of a rule body the executor calls [`HeadPlan::instance`], which
 //! evaluates the head under the binding. Directive heads go straight to the emitter
 //! (`#show`, `#minimize`, `#project`, `#heuristic`, `#edge`, integrity constraints);
-//! heads that derive atoms go to the [`Pending`] buffer (see [`crate::pending`]), which
+//! heads that derive atoms go to the [`Pending`] buffer (see [`crate::head::pending`]), which
 //! is flushed into the domains after the plan has run. An undefined term in a head drops
 //! the instance (clingo's `operation undefined`); in a pool of a disjunct only that
 //! alternative is dropped.
 
-use crate::instantiate::Exec;
+use crate::aggregate::recursive::acc::Acc;
+use crate::head::pending::{Kind, PHead, PRule, Pending};
+use crate::instantiate::exec::Exec;
+use crate::instantiate::plan::Plan;
 use crate::ir::{AtomPat, PredId, Term};
-use crate::pending::{Kind, PHead, PRule, Pending};
-use crate::plan::Plan;
-use crate::recursive::Acc;
 use aspire_program::{
     Atom, AtomLit, ExternalValue, HeadKind, HeuristicModifier, Symbol, SymbolRef, Weight,
 };
@@ -69,7 +69,7 @@ pub enum HeadPlan {
         /// Target.
         v: Term,
     },
-    /// Registers an instance of a recursive construct (see `crate::recursive`).
+    /// Registers an instance of a recursive construct (see `crate::aggregate::recursive`).
     Register {
         /// The construct.
         rec: u32,
@@ -135,7 +135,7 @@ impl HeadPlan {
                     match t {
                         Term::Sym(s) => args.push(*s),
                         Term::Var(v) => args.push(ex.binding[v.raw() as usize]),
-                        _ => match crate::eval::eval(t, &ex.binding, ex.symbols) {
+                        _ => match crate::instantiate::eval::eval(t, &ex.binding, ex.symbols) {
                             Ok(s) => args.push(s),
                             Err(span) => {
                                 ex.report_undefined(span);
@@ -524,7 +524,7 @@ fn eval_args(ex: &mut Exec<'_>, ts: &[Term]) -> Option<Vec<Symbol>> {
         match t {
             Term::Sym(s) => out.push(*s),
             Term::Var(v) => out.push(ex.binding[v.raw() as usize]),
-            _ => match crate::eval::eval(t, &ex.binding, ex.symbols) {
+            _ => match crate::instantiate::eval::eval(t, &ex.binding, ex.symbols) {
                 Ok(s) => out.push(s),
                 Err(span) => {
                     ex.report_undefined(span);

@@ -19,6 +19,9 @@
 //! variable of the rule (the lowering pass renames them), so a binding array indexed by
 //! [`VarId`] never confuses two scopes.
 
+pub(crate) mod display;
+pub(crate) mod preds;
+
 use aspire_base::{Span, StrId, newtype_index};
 use aspire_program::Symbol;
 use aspire_syntax::ast::{AggregateFunction, BinOp, CmpOp, Sign, UnOp};
@@ -67,13 +70,6 @@ impl Term {
                 r.for_each_var(f);
             }
         }
-    }
-
-    /// Whether the term contains no variable.
-    pub fn is_ground(&self) -> bool {
-        let mut ground = true;
-        self.for_each_var(&mut |_| ground = false);
-        ground
     }
 }
 
@@ -126,18 +122,6 @@ pub enum Lit {
     Agg(Box<Aggregate>),
     /// A body conditional literal `l : c`.
     Cond(Box<CondLit>),
-}
-
-impl Lit {
-    /// The literal's span (`Bool` has none).
-    pub fn span(&self) -> Option<Span> {
-        match self {
-            Lit::Atom { span, .. } | Lit::Cmp { span, .. } | Lit::Range { span, .. } => Some(*span),
-            Lit::Bool(_) => None,
-            Lit::Agg(a) => Some(a.span),
-            Lit::Cond(c) => Some(c.span),
-        }
-    }
 }
 
 /// One guard of an aggregate, read as `AGG op term`.
@@ -277,7 +261,7 @@ pub enum Head {
         /// Target node.
         v: Term,
     },
-    /// Internal (recursive constructs, see `crate::recursive`): registers the instance
+    /// Internal (recursive constructs, see `crate::aggregate::recursive`): registers the instance
     /// `key` of construct `rec`, with the ground body if `with_body`.
     Register {
         /// The construct.
@@ -357,6 +341,40 @@ pub fn walk_lits<'a>(lits: &'a [Lit], f: &mut impl FnMut(&'a Lit)) {
                 walk_lits(&c.cond, f);
             }
             _ => {}
+        }
+    }
+}
+
+/// Calls `f` on every variable occurrence of `lit` (descending into aggregates and
+/// conditional literals).
+pub fn for_each_lit_var(lit: &Lit, f: &mut impl FnMut(VarId)) {
+    match lit {
+        Lit::Atom { atom, .. } => atom.args.iter().for_each(|t| t.for_each_var(f)),
+        Lit::Cmp { lhs, rhs, .. } => {
+            lhs.for_each_var(f);
+            rhs.for_each_var(f);
+        }
+        Lit::Range { lhs, lo, hi, .. } => {
+            lhs.for_each_var(f);
+            lo.for_each_var(f);
+            hi.for_each_var(f);
+        }
+        Lit::Bool(_) => {}
+        Lit::Agg(a) => {
+            for g in &a.guards {
+                g.term.for_each_var(f);
+            }
+            for e in &a.elems {
+                e.terms.iter().for_each(|t| t.for_each_var(f));
+                e.cond.iter().for_each(|l| for_each_lit_var(l, f));
+            }
+        }
+        Lit::Cond(c) => {
+            for (l, ext) in &c.alts {
+                for_each_lit_var(l, f);
+                ext.iter().for_each(|l| for_each_lit_var(l, f));
+            }
+            c.cond.iter().for_each(|l| for_each_lit_var(l, f));
         }
     }
 }
