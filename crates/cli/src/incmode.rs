@@ -8,7 +8,9 @@
 use crate::args::{self, Args};
 use crate::output::{Printer, Shown, Times};
 use crate::run::{EXIT_PIPE, input_error, report};
-use crate::solve::{arm, configure_solver, exit_code, interrupt_of, summary_of};
+use crate::solve::{
+    arm, configure_solver, exit_code, ground_stop, ground_stopped, interrupt_of, summary_of,
+};
 use aspire_engine::{Control, Model, Satisfiability, SolveSummary};
 use std::process::ExitCode;
 use std::time::Instant;
@@ -71,10 +73,14 @@ pub(crate) fn run(
         } else {
             parts.push(Part::base(ctl.symbols_mut()));
         }
+        ctl.set_ground_stop(ground_stop(args, start));
         let grounded = ctl.ground_parts(&parts).map(|_| ());
         let diags = ctl.take_diagnostics();
         report(&diags, ctl.sources(), &args.warnings);
         if let Err(e) = grounded {
+            if let Some(code) = ground_stopped(&e, printer, start) {
+                return code;
+            }
             return input_error(printer, start, &e.to_string());
         }
         if limits.is_none() {

@@ -6,8 +6,9 @@
 //! `unsafe_code = deny` lint rightly forbids here) sets a global flag and, when a solver
 //! is running, that solver's interrupt flag. The solve call then returns with the
 //! models found so far, the summary says `INTERRUPTED : 1` (a JSON document is
-//! completed), and the exit code gets clasp's interrupt bit (1). Grounding is not
-//! interruptible: a second signal exits at once.
+//! completed), and the exit code gets clasp's interrupt bit (1). Grounding watches a
+//! flag of its own, registered the same way (`solve::ground_stop`); a second signal
+//! exits at once.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
@@ -18,7 +19,7 @@ static CURRENT: Mutex<Option<Arc<AtomicBool>>> = Mutex::new(None);
 /// Installs the handler (once; later calls do nothing).
 pub fn install() {
     let _ = ctrlc::set_handler(|| {
-        // A second signal ends the process at once (grounding cannot be interrupted).
+        // A second signal ends the process at once.
         if INTERRUPTED.swap(true, Ordering::SeqCst) {
             crate::eout!("*** Info : (aspire): INTERRUPTED by signal!");
             std::process::exit(1);

@@ -258,10 +258,14 @@ pub fn clingo(args: &Args, start: Instant) -> ExitCode {
     if ctl.incmode() {
         return crate::incmode::run(args, &mut ctl, &mut printer, start);
     }
+    ctl.set_ground_stop(solve::ground_stop(args, start));
     let grounded = ctl.ground().map(|_| ());
     let diags = ctl.take_diagnostics();
     report(&diags, ctl.sources(), &args.warnings);
     if let Err(e) = grounded {
+        if let Some(code) = solve::ground_stopped(&e, &mut printer, start) {
+            return code;
+        }
         return input_error(&mut printer, start, &e.to_string());
     }
     solve::solve_and_print(args, &mut ctl, &mut printer, start)

@@ -30,6 +30,56 @@ pub(crate) fn arm(args: &Args, ctl: &mut Control) -> Result<(), aspire_engine::E
     Ok(())
 }
 
+/// What stops grounding early: `--time-limit` counted from the start of the run, and
+/// a signal (a flag the signal handler sets).
+pub(crate) fn ground_stop(args: &Args, start: Instant) -> aspire_engine::GroundStop {
+    let flag = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    crate::interrupt::watch(flag.clone());
+    aspire_engine::GroundStop {
+        deadline: args
+            .time_limit
+            .map(|t| start + std::time::Duration::from_secs(t)),
+        interrupt: Some(flag),
+    }
+}
+
+/// A run whose grounding stopped early ends as clingo's does: `UNKNOWN`, the summary
+/// with its `TIME LIMIT` or `INTERRUPTED` line, clingo's info line on standard error,
+/// and exit code 1 (clasp's interrupt bit, no model, search not exhausted); `None`
+/// for any other error.
+pub(crate) fn ground_stopped(
+    e: &aspire_engine::Error,
+    printer: &mut Printer,
+    start: Instant,
+) -> Option<ExitCode> {
+    let interrupt = match e {
+        aspire_engine::Error::TimeLimit => Interrupt::TimeLimit,
+        aspire_engine::Error::Interrupted => Interrupt::Signal,
+        _ => return None,
+    };
+    eout!("*** Info : (aspire): INTERRUPTED by signal!");
+    let total = start.elapsed().as_secs_f64();
+    let s = Summary {
+        status: Some(Status::Unknown),
+        interrupt: Some(interrupt),
+        calls: 1,
+        times: Times {
+            total,
+            cpu: crate::cpu::process_seconds(total),
+            ..Times::default()
+        },
+        ..Summary::default()
+    };
+    if printer
+        .empty_call()
+        .and_then(|()| printer.summary(&s))
+        .is_err()
+    {
+        return Some(ExitCode::from(EXIT_PIPE));
+    }
+    Some(ExitCode::from(1))
+}
+
 /// Says why a solve call stopped early, on standard error (clingo's words, for a
 /// signal and for the time limit alike), and which it was.
 pub(crate) fn interrupt_of(summary: &SolveSummary) -> Option<Interrupt> {

@@ -14,7 +14,7 @@ pub mod loader;
 mod models;
 mod solving;
 
-pub use aspire_ground::{Config as GroundConfig, Part};
+pub use aspire_ground::{Config as GroundConfig, Part, Stop as GroundStop};
 pub use aspire_program::{
     Atom, AtomLit, ExternalValue, GroundProgram, Symbol, SymbolRef, SymbolTable,
 };
