@@ -21,6 +21,9 @@ use std::cell::RefCell;
 /// A predicate: name, arity, classical negation.
 pub type Pred = (StrId, usize, bool);
 
+/// The atoms of one predicate by the value at one argument position.
+type ArgIndex = HashMap<(Pred, usize), HashMap<Symbol, Vec<Symbol>>>;
+
 /// The atoms of M.
 #[derive(Clone, Debug, Default)]
 pub struct Model {
@@ -28,7 +31,7 @@ pub struct Model {
     index: HashMap<Symbol, u32>,
     by_pred: HashMap<Pred, Vec<Symbol>>,
     /// The atoms of a predicate by the value at one argument position, built on demand.
-    by_arg: RefCell<HashMap<(Pred, usize), HashMap<Symbol, Vec<Symbol>>>>,
+    by_arg: RefCell<ArgIndex>,
     /// The names `n` of the CR-rule application atoms `#appl(n)` that are true.
     pub applied: HashSet<Symbol>,
 }
