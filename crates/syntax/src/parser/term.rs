@@ -243,6 +243,30 @@ impl<'a> Parser<'a> {
     /// and no tuple without parentheses, so a `|` where a term is due opens a nested
     /// absolute value: `||1||` is `|(|1|)|`, as in clingo.
     fn absolute_rest(&mut self, start: Span) -> PResult<Term> {
+        // An absolute value is one level of nesting, as an argument list is.
+        self.deeper(1)?;
+        let inner = self.absolute_terms();
+        self.depth -= 1;
+        let inner = inner?;
+        let span = self.span_from(start);
+        let mut terms: Vec<Term> = inner
+            .into_iter()
+            .map(|t| Term {
+                span,
+                kind: TermKind::Unary(UnOp::Abs, Box::new(t)),
+            })
+            .collect();
+        if terms.len() == 1 {
+            return Ok(terms.pop().expect("one alternative"));
+        }
+        Ok(Term {
+            span,
+            kind: TermKind::Pool(terms),
+        })
+    }
+
+    /// The alternatives `t1; …; tn` of an absolute value and its closing `|`.
+    fn absolute_terms(&mut self) -> PResult<Vec<Term>> {
         let mut inner = Vec::new();
         loop {
             if !self.at_term_start() {
@@ -260,21 +284,7 @@ impl<'a> Parser<'a> {
                 _ => return Err(self.unexpected(Some("; or |"))),
             }
         }
-        let span = self.span_from(start);
-        let mut terms: Vec<Term> = inner
-            .into_iter()
-            .map(|t| Term {
-                span,
-                kind: TermKind::Unary(UnOp::Abs, Box::new(t)),
-            })
-            .collect();
-        if terms.len() == 1 {
-            return Ok(terms.pop().expect("one alternative"));
-        }
-        Ok(Term {
-            span,
-            kind: TermKind::Pool(terms),
-        })
+        Ok(inner)
     }
 
     /// After a function name: an optional argument list. `f(A;B)` becomes a pool.
