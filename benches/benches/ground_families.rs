@@ -1,4 +1,4 @@
-//! Grounding throughput on generated stratified programs (issue 3).
+//! Grounding throughput on generated stratified programs.
 //!
 //! Each benchmark parses its program once, outside the timing, and measures a fresh
 //! `Grounder` adding and grounding the `base` part. The programs are small versions of

@@ -1,4 +1,4 @@
-//! Parser throughput on a large generated fact file (issue 2: at least 50 MB/s).
+//! Parser throughput on a large generated fact file (the goal: at least 50 MB/s).
 //!
 //! The input is generated in memory at start-up from a fixed-seed generator, so every
 //! run parses the same ~64 MB: mostly `edge(123,456).` facts, `p("str",f(a,b),-3).`

@@ -1,9 +1,9 @@
-//! The solver alone (issues 4 and 5): ground programs built here, in memory, so that a
+//! The solver alone: ground programs built here, in memory, so that a
 //! regression of the CDCL core or of the ASP translation shows without the grounder.
 //!
 //! Each family stresses one part of the solver:
 //! - `php_9_8`: pigeonhole, 9 pigeons into 8 holes (unsatisfiable; pure conflict analysis
-//!   over binary clauses; the family where an early aspire was slowest against clingo);
+//!   over binary clauses);
 //! - `sat3_v150_r426`: random 3-SAT with 150 variables at the threshold ratio 4.26
 //!   written as ASP (a choice rule per variable, one integrity constraint per clause);
 //! - `hamcycle_n40`: Hamiltonian cycle on a planted digraph (non-tight: reachability

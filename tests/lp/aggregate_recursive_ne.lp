@@ -1,5 +1,5 @@
-% A recursive non-monotone aggregate (`!=`) whose elements have conjunctive conditions
-% (bugs.md #9). The answer set {q(b,a), q(b,b)} has the sum 3 (three distinct tuples);
+% A recursive non-monotone aggregate (`!=`) whose elements have conjunctive conditions.
+% The answer set {q(b,a), q(b,b)} has the sum 3 (three distinct tuples);
 % without the rules that derive a condition's atoms back from its auxiliary atom, the
 % grounder's encoding let the minimality check pick that atom without its condition and
 % rejected it (UNSATISFIABLE). The second rule has a count with two conditions per tuple.

@@ -343,8 +343,8 @@ fn report(case: &Case, o: &Outcome) {
         let how = match case.input {
             Input::Lp { .. } => format!("aspire {flags} tests/regressions/{}", case.file),
             Input::Ground { .. } => format!(
-                "Solver on tests/regressions/{} as `{flags}` (the CLI does not read aspif)",
-                case.file
+                "Solver on tests/regressions/{} as `{flags}` (or `aspire {flags} tests/regressions/{}`)",
+                case.file, case.file
             ),
         };
         msg.push_str(&format!("  {how}\n    {why}\n"));

@@ -2,7 +2,12 @@
 //! `options.hpp`, varisat's `config.rs`).
 //!
 //! Every tunable of the search lives here. The defaults were chosen by measurement on the
-//! benchmark suite (see `docs/PERFORMANCE.md`); the ranges are what the code supports.
+//! benchmark suite's search, unsat, enum, opt and planning categories: the CPU time of each
+//! setting against the defaults, instance by instance, one setting right after the other
+//! so that the machine's load hits all alike, as a geometric mean. The *tuning set* is
+//! the hardest one to three instances of every family (27); a candidate default was then
+//! confirmed on all 138 instances. The ranges are what the code supports;
+//! `docs/PERFORMANCE.md` gives the current figures against clingo.
 
 /// Which restart policy the search follows.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
@@ -34,7 +39,8 @@ pub struct Config {
     pub phase_saving: bool,
     /// Phases are saved only by backjumps over at least this many levels (clasp's
     /// `--save-progress`; 0 saves on every backtrack). [default: 160] [range: 0..]
-    /// (with `occurrence_sign`, measured better than 0 and 40 on the tuning set)
+    /// (with `occurrence_sign`, measured better than 0 and 40 on the tuning set: 0 made
+    /// it 1.19 times slower, pigeonhole proofs most)
     pub save_min_jump: u32,
     /// Without a saved phase, decide the sign satisfying more learnt clauses (clasp's
     /// sign score). [default: true] (measured: the largest single gain of the tuning
@@ -44,7 +50,8 @@ pub struct Config {
     /// variables of the learnt clause (clasp's `--score-res=min`). [default: true]
     pub bump_reasons: bool,
     /// The restart policy. [default: Luby] (measured better than Glucose on the
-    /// search category of the benchmark suite, see the solver status notes)
+    /// tuning set, where Glucose restarts ran past 40 s on queens-200, which Luby's
+    /// sequence solves in 0.5 s of CPU)
     pub restarts: RestartPolicy,
     /// Conflicts per unit of the Luby sequence. [default: 100] [range: 1..]
     pub luby_unit: u64,
@@ -64,9 +71,9 @@ pub struct Config {
     /// [default: 6] [range: tier1_glue..]
     pub tier2_glue: u32,
     /// Conflicts before the first reduction of learnt clauses. [default: 1000]
-    /// [range: 1..] (measured against 500 and 2000 on all 138 instances of the search,
-    /// unsat, enum, opt and planning categories, twice: geometric mean of the CPU time
-    /// 0.95 and 0.94 of 500's, see "Tuning the CDCL defaults" in `docs/PERFORMANCE.md`)
+    /// [range: 1..] (measured against 500 and 2000 on all 138 instances, twice:
+    /// geometric mean of the CPU time 0.95 and 0.94 of 500's, most of it on search;
+    /// 2000 was as good overall but 10-12% slower on unsat)
     pub reduce_first: u64,
     /// Growth of the interval between reductions, in conflicts. [default: 50]
     /// [range: 0..]

@@ -16,8 +16,7 @@
 //! search has propagated as many literals as the formula holds since the last pass
 //! (MiniSat's `simpDB_props`): an optimising call that solves a large program many
 //! times, each call fixing a few more literals at the root, would otherwise pass over
-//! every clause at every call (a quarter of the solving instructions of the agent's
-//! largest corridor world).
+//! every clause at every call, and those passes can outweigh the search.
 //!
 //! # Preconditions and postconditions
 //! Called at decision level 0 (it backtracks there); afterwards the root is propagated,

@@ -1,4 +1,4 @@
-//! Whether an objective survives grounding, as a user sees it (bugs.md #6 and #8).
+//! Whether an objective survives grounding, as a user sees it.
 //!
 //! clingo prints `Optimization:` lines and `OPTIMUM FOUND` for a program whose weak
 //! constraints or `#minimize` keep some ground element, even when every element is false
@@ -83,7 +83,7 @@ fn recursive_negation_keeps_the_objective() {
 #[test]
 fn underivable_elements_drop_the_objective() {
     for (program, default_exit) in [
-        // bugs.md #6: `2 { s }` can never hold.
+        // `2 { s }` can never hold.
         ("{q}.  u :- q.  2 { s } :- not u.  :~ s. [1@1]", 30),
         // seed 5, program 1617.
         (

@@ -5,8 +5,8 @@
 //!
 //! 1. [`rewrite`]: constants, CR-rules, pools, heads, lowering to [`ir`] rules
 //!    (variables, intervals, anonymous variables, folding, weak constraints), and
-//!    projection of singleton variables; plain facts bypass all this
-//!    (`grounder::facts`);
+//!    projection of anonymous variables (`_`; a named variable that occurs once is
+//!    kept, as in gringo); plain facts bypass all this (`grounder::facts`);
 //! 2. [`analyze`]: safety (every variable bound, or an error naming every unsafe
 //!    one), unused rules (with [`Config::drop_unused`]), and gringo's dependency
 //!    analysis over rules: Tarjan SCCs in topological order, split by positive edges;

@@ -1,7 +1,6 @@
 #!/bin/sh
 # Grounds with clingo (python3 -m clingo --mode=gringo) and solves the aspif with aspire
-# (aspire --mode=clasp), so that the conformance runner checks aspire's solver alone
-# (issue 4's check):
+# (aspire --mode=clasp), so that the conformance runner checks aspire's solver alone:
 #   python3 /work/shared/conformance/run.py --solver 'crates/ground/tools/gringo_aspire.sh'
 # Files (*.lp), -c/--const and -W options go to the grounder; everything else to aspire.
 # ASPIRE overrides the solver binary (default: /work/target-grounder2/release/aspire).

@@ -180,9 +180,9 @@ impl Collector {
 /// positive literal, otherwise a new atom `Pk :- Ck.` from which every positive atom
 /// `a` of `Ck` is derived back (`a :- Pk.`, as gringo does). Without the back rules the
 /// disjunction could make a condition's atom true in `H` while the condition is false
-/// there, and a real answer set would fail the minimality check (bugs.md #9:
-/// `q(b,Y) :- #sum{1,V,W : q(V,W), q(b,b)} != 1, dom(Y). dom(a;b). q(a,a).` was
-/// UNSATISFIABLE). The back rules add nothing to `M`: `Pk` holds there only with `Ck`.
+/// there, and a real answer set would fail the minimality check (for
+/// `q(b,Y) :- #sum{1,V,W : q(V,W), q(b,b)} != 1, dom(Y). dom(a;b). q(a,a).` it
+/// reported UNSATISFIABLE; `tests/lp/aggregate_recursive_ne.lp`). The back rules add nothing to `M`: `Pk` holds there only with `Ck`.
 fn false_in_h(p: AtomLit, conds: &[Vec<AtomLit>], x: Atom, em: &mut Emitter) -> Atom {
     let pa = if p.is_positive() {
         p.atom()

@@ -31,7 +31,7 @@
 //!
 //! Which of two independent units comes first decides what is known when the second
 //! runs; matching gringo's order is what makes the objective of a program survive
-//! exactly when clingo's does (bugs.md #8). Example: in `s(Y,Y) :- not q(Y,b), dom(Y).
+//! exactly when clingo's does. Example: in `s(Y,Y) :- not q(Y,b), dom(Y).
 //! q(b,X) :- s(X,a).` both rules form one negative component, `s(a,a) :- not q(a,b).`
 //! keeps its literal though `q(a,b)` is never derived, `s(a,a)` is no fact, and
 //! `:~ not s(a,a). [3]` keeps an instance (clingo prints `Optimization: 0`).
@@ -411,7 +411,7 @@ mod tests {
         let b = Term::Sym(symbols.function_str("b", &[], false));
         let one = Term::Sym(Symbol::int(1));
         let two = Term::Sym(Symbol::int(2));
-        // q(Y,b) and q(b,X): Y = b, X = b (bugs.md #8, seed 5 program 271).
+        // q(Y,b) and q(b,X): Y = b, X = b (the example of the module doc).
         let head = canonical(&[b.clone(), var(0)]);
         let occ = canonical(&[var(0), b.clone()]);
         assert!(unify(&head, &occ, &symbols));

@@ -717,7 +717,7 @@ mod tests {
 
     #[test]
     fn choices_that_can_never_hold_define_nothing() {
-        // bugs.md #6: gringo leaves `s` underivable, so `:~ s.` grounds away.
+        // gringo leaves `s` underivable, so `:~ s.` grounds away.
         let l = lower("2 { s } :- not u. 3 { a; b } 1. { c } -1. 1 { d; e } 2. 2 { f; f } 4.");
         let text = l.text();
         assert!(text.contains("{s}:-not u,#false."), "{text}");

@@ -11,7 +11,10 @@
 //! 5. [`lower`]: variables are scoped and numbered, intervals and anonymous variables
 //!    are replaced, constants are folded, weak constraints and `#minimize` become rules
 //!    with a minimize head;
-//! 6. [`project`]: variables that occur once are projected out of body literals.
+//! 6. [`project`]: anonymous variables (`_`) are projected out of body literals and
+//!    negated head literals; a named variable that occurs once is kept, as in gringo
+//!    (instances that differ only in such a variable are merged later, by
+//!    [`crate::instantiate::dedupe`]).
 //!
 //! The result is checked for safety ([`crate::analyze::safety`]) before it is grounded.
 
