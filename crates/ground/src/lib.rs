@@ -21,6 +21,29 @@
 //! 7. [`grounder`]: the [`Grounder`] that keeps state across ground calls and runs
 //!    one call through the steps above.
 //!
+//! # Where each construct is handled
+//!
+//! Every rule passes through `rewrite/mod.rs` (the order of the passes),
+//! `analyze/safety.rs`, `analyze/order.rs` and `instantiate/fixpoint.rs` (which turns
+//! an `ir` head into a `head::plan::HeadPlan`); the table names the files that know
+//! the construct itself (paths under `src/`).
+//!
+//! | construct | files |
+//! |---|---|
+//! | choice `{ a; b } :- …`, with bounds or conditions; head aggregates | `rewrite/heads.rs` (plain choices plus a constraint over a body `#count`), `rewrite/lower/mod.rs`, `head/plan.rs` (`HeadPlan::Choice`), `head/pending.rs` (fact atoms left out, choices with the same ground body merged) |
+//! | `#count`/`#sum`/`#min`/`#max` body aggregate | `rewrite/lower/body.rs` (elements, local variables), `instantiate/plan.rs` + `instantiate/exec.rs` (a test once its global variables are bound), `aggregate/collect.rs` (ground elements) + `aggregate/decide.rs` (truth, weight atoms through `emit/mod.rs`); over its own component `aggregate/recursive/` + `aggregate/nonmonotone.rs` |
+//! | conditional literal `l : c` | `rewrite/lower/body.rs`, `rewrite/project.rs` (`not p(X,_)` inside), `instantiate/plan.rs` + `instantiate/exec.rs` (`Step::Cond`); over its own component `aggregate/recursive/`; in a head, `head/pending.rs` (disjunct `p : c`) |
+//! | pool `p(1;2)`, `a :- b; c.` | `rewrite/unpool.rs` (a pool in a conditional literal's literal: `rewrite/lower/body.rs`) |
+//! | interval `1..n` | `rewrite/lower/mod.rs` (an interval term becomes a literal `X = l..u`), `instantiate/plan.rs` + `instantiate/exec.rs` (`Step::Range` generates) |
+//! | disjunction `a ; b :- …` | `rewrite/heads.rs`, `rewrite/lower/mod.rs`, `head/plan.rs` (`ElemPlan`), `head/pending.rs` (gringo's simplifications, conditional disjuncts); conditions over its own component `aggregate/recursive/` |
+//! | weak constraint `:~ b. [w@p, t]` | `rewrite/mod.rs` → `rewrite/lower/mod.rs` (a rule with a minimize head), `head/plan.rs` (`HeadPlan::Minimize`), `emit/mod.rs` (the minimize table: one cost per distinct tuple) |
+//! | `#minimize` / `#maximize` | as a weak constraint, one rule per element (`rewrite/mod.rs`; `#maximize` negates the weight) |
+//! | `#show t : b.`, `#show p/n.` | `rewrite/mod.rs` → `rewrite/lower/mod.rs` (`Head::Show`), `head/plan.rs`, `emit/mod.rs` (the show table); `emit/output.rs` (the atoms' output table, `#show p/n.`, `#show.`) |
+//! | CR-rule `r: h :+ b. [w@p]` | `rewrite/cr.rs` (a choice of the application atom, the rule under it, a marked weak constraint), `emit/mod.rs` (`GroundProgram::cr_minimizes`) |
+//! | classical negation `-p(X)` | `ir/preds.rs` (`-p/1` is a signature of its own), `emit/output.rs` (`:- p(X), -p(X).` for complementary atoms) |
+//! | `#external a : b. [v]` | `rewrite/mod.rs` → `rewrite/lower/mod.rs`, `head/plan.rs` + `head/pending.rs` (`Kind::External`), `grounder/mod.rs` (`<incmode>`'s `#external query(t).`) |
+//! | `#heuristic`, `#project`, `#edge` | `rewrite/mod.rs` → `rewrite/lower/mod.rs`, `head/plan.rs` → `emit/mod.rs` (`Emitter::heuristic`, `Emitter::edge`; `#project a` to the program's projection), `emit/output.rs` (`#project p/n.`), `analyze/unused.rs` (`#project` and `#heuristic` atoms count as read) |
+//!
 //! The public entry point is [`Grounder`]:
 //! ```
 //! use aspire_ground::{Config, Grounder, Part};
