@@ -24,84 +24,11 @@ use crate::error::Error;
 use crate::history::{Activity, History};
 use crate::incremental::Incremental;
 use crate::one_shot::OneShot;
-use crate::reasoner::{Config, Reasoner, StepStats};
+use crate::reasoner::{Config, Reasoner};
 use crate::scenario::Scenario;
+use crate::trace::{Actor, Outcome, Trace, TraceStep};
 use crate::world::World;
 use aspire_program::{Symbol, SymbolRef};
-
-/// Who acted at a step.
-#[derive(Copy, Clone, Debug, PartialEq, Eq)]
-pub enum Actor {
-    /// The robot.
-    Agent,
-    /// The robot's controller (`select`, `abandon`).
-    Controller,
-}
-
-/// One line of the trace.
-#[derive(Clone, Debug, PartialEq)]
-pub struct TraceStep {
-    /// The step.
-    pub step: u32,
-    /// Who acted.
-    pub actor: Actor,
-    /// The action (`start(1)`, `move(rob1,kitchen)`, `select(my_goal)`, `finish`).
-    pub action: String,
-    /// Whether the action happened (a physical action fails when it is impossible).
-    pub happened: bool,
-    /// What the robot observed at this step (before acting), `(fluent, value)`.
-    pub observed: Vec<(String, bool)>,
-    /// The diagnosis of this step's reasoning: unobserved exogenous actions assumed.
-    pub diagnosis: Vec<(String, u32)>,
-    /// The physical fluents the robot believes to hold at this step.
-    pub beliefs: Vec<String>,
-    /// For `start`: the activity's plan.
-    pub plan: Vec<String>,
-    /// The exogenous events that happened in the world at this step.
-    pub events: Vec<String>,
-    /// A remark (why the agent finished without an answer set).
-    pub note: Option<String>,
-    /// Grounding/solving measurements of the reasoning call.
-    pub stats: Option<StepStats>,
-}
-
-/// How a run ended.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub enum Outcome {
-    /// The agent performed `finish`.
-    Finished,
-    /// The loop reached `max_steps` first.
-    OutOfSteps,
-    /// The run stopped on an error (the trace of an [`Error::Stopped`]: the steps played
-    /// before it).
-    Stopped,
-}
-
-/// The trace of a whole run.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Trace {
-    /// The scenario's name.
-    pub name: String,
-    /// Every step, in order.
-    pub steps: Vec<TraceStep>,
-    /// How the run ended.
-    pub outcome: Outcome,
-    /// The true state at the end.
-    pub final_state: Vec<String>,
-    /// Whether the goal holds in the final true state.
-    pub goal_reached: bool,
-}
-
-impl Trace {
-    /// The agent's actions in order.
-    pub fn agent_actions(&self) -> Vec<String> {
-        self.steps
-            .iter()
-            .filter(|s| s.actor == Actor::Agent)
-            .map(|s| s.action.clone())
-            .collect()
-    }
-}
 
 /// Runs a scenario whose knowledge is compiled, with the default reasoner.
 pub fn run(scenario: &Scenario, knowledge: &Knowledge) -> Result<Trace, Error> {

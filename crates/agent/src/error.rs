@@ -6,7 +6,7 @@
 //! ([`Error::Stopped`]), which says at which step and keeps the trace so far. An [`Error::Unsplittable`] mind is not a failure of the run: the
 //! agent reasons one-shot then.
 
-use crate::control_loop::Trace;
+use crate::trace::Trace;
 use aspire_base::{Diagnostics, SourceMap};
 use std::fmt;
 

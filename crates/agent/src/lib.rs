@@ -15,7 +15,8 @@
 //!     call), by [`one_shot`] (the whole program grounded at every step) or
 //!     [`incremental`] (one engine session per run, each step grounding what is new;
 //!     the default);
-//! - [`trace`]: the trace, readable and as JSON lines;
+//! - [`trace`]: the trace (each step's actions, observations, diagnosis, beliefs and
+//!   measurements), readable and as JSON lines;
 //! - [`terms`]: ground terms across the symbol tables of the run, the world and the
 //!   reasoner.
 //!
@@ -46,10 +47,10 @@ pub mod terms;
 pub mod trace;
 pub mod world;
 
-pub use control_loop::{Actor, Outcome, Trace, TraceStep};
 pub use domain::{ReadFile, no_files};
 pub use error::{Error, WorldFailure};
 pub use reasoner::Config;
+pub use trace::{Actor, Outcome, StepStats, Trace, TraceStep};
 
 use aspire_base::{Diagnostics, SourceMap};
 use std::path::Path;

@@ -12,8 +12,9 @@
 use crate::domain::Knowledge;
 use crate::error::Error;
 use crate::history::History;
-use crate::reasoner::{Decision, Reasoner, StepStats, read};
+use crate::reasoner::{Decision, Reasoner, read};
 use crate::terms::{fact, int};
+use crate::trace::StepStats;
 use aspire_engine::{Control, Options, Symbol};
 use aspire_syntax::ast::{Program, Term, TermKind};
 use std::time::Instant;

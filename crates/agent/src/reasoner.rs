@@ -25,8 +25,8 @@ use crate::domain::Knowledge;
 use crate::error::Error;
 use crate::history::History;
 use crate::terms::{binary_at, import};
+use crate::trace::StepStats;
 use aspire_engine::{Control, Symbol, SymbolRef, SymbolTable};
-use std::time::Duration;
 
 /// A reasoner: one decision per reasoning step.
 pub trait Reasoner {
@@ -115,34 +115,6 @@ pub struct Decision {
     pub costs: Vec<i64>,
     /// Measurements of the call.
     pub stats: StepStats,
-}
-
-/// Per-step measurements (`--stats`).
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct StepStats {
-    /// Time the call waited for the second thread (see [`Config`]): for work begun
-    /// before it (the session's first grounding, taking in the time step grounded
-    /// ahead), and for the time step it grounds while this call solves.
-    pub wait: Duration,
-    /// Time the second thread spent on work for this call (not part of the call's
-    /// latency but for the wait: it ran while the robot acted and observed, or while
-    /// this call solved).
-    pub ahead: Duration,
-    /// Grounding time.
-    pub ground: Duration,
-    /// Solving time.
-    pub solve: Duration,
-    /// Ground atoms.
-    pub atoms: u32,
-    /// Ground rules.
-    pub rules: usize,
-}
-
-impl StepStats {
-    /// The step's reasoning latency: waiting, grounding and solving.
-    pub fn latency(&self) -> Duration {
-        self.wait + self.ground + self.solve
-    }
 }
 
 /// The decision in the optimal model `best` (its shown symbols and costs, of `ctl`'s

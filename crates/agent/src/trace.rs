@@ -1,4 +1,10 @@
-//! Rendering a [`Trace`]: a readable text form, and JSON lines.
+//! The trace of a run, and its rendering: a readable text form, and JSON lines.
+//!
+//! A [`Trace`] is what a run did, step by step ([`TraceStep`]): who acted, what the
+//! robot observed and believed, its diagnosis and plans, the world's events, and what
+//! each reasoning call measured ([`StepStats`]). It is plain data, so that the loop,
+//! the reasoners and the errors that carry a partial trace all read it without reading
+//! each other.
 //!
 //! The text form gives, per step: the step and who acted, the action and whether it
 //! happened, what the robot observed, its diagnosis, what it believes, the plan of a new
@@ -6,9 +12,111 @@
 //! least `step`, `actor`, `action`, `happened`, `observed`, `diagnosis` (and `plan` for
 //! `start`), then one summary object.
 
-use crate::control_loop::{Actor, Outcome, Trace, TraceStep};
 use serde_json::{Value, json};
 use std::fmt::Write as _;
+use std::time::Duration;
+
+/// Who acted at a step.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Actor {
+    /// The robot.
+    Agent,
+    /// The robot's controller (`select`, `abandon`).
+    Controller,
+}
+
+/// One line of the trace.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TraceStep {
+    /// The step.
+    pub step: u32,
+    /// Who acted.
+    pub actor: Actor,
+    /// The action (`start(1)`, `move(rob1,kitchen)`, `select(my_goal)`, `finish`).
+    pub action: String,
+    /// Whether the action happened (a physical action fails when it is impossible).
+    pub happened: bool,
+    /// What the robot observed at this step (before acting), `(fluent, value)`.
+    pub observed: Vec<(String, bool)>,
+    /// The diagnosis of this step's reasoning: unobserved exogenous actions assumed.
+    pub diagnosis: Vec<(String, u32)>,
+    /// The physical fluents the robot believes to hold at this step.
+    pub beliefs: Vec<String>,
+    /// For `start`: the activity's plan.
+    pub plan: Vec<String>,
+    /// The exogenous events that happened in the world at this step.
+    pub events: Vec<String>,
+    /// A remark (why the agent finished without an answer set).
+    pub note: Option<String>,
+    /// Grounding/solving measurements of the reasoning call.
+    pub stats: Option<StepStats>,
+}
+
+/// How a run ended.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Outcome {
+    /// The agent performed `finish`.
+    Finished,
+    /// The loop reached `max_steps` first.
+    OutOfSteps,
+    /// The run stopped on an error (the trace of an [`Error::Stopped`]: the steps played
+    /// before it).
+    Stopped,
+}
+
+/// The trace of a whole run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Trace {
+    /// The scenario's name.
+    pub name: String,
+    /// Every step, in order.
+    pub steps: Vec<TraceStep>,
+    /// How the run ended.
+    pub outcome: Outcome,
+    /// The true state at the end.
+    pub final_state: Vec<String>,
+    /// Whether the goal holds in the final true state.
+    pub goal_reached: bool,
+}
+
+impl Trace {
+    /// The agent's actions in order.
+    pub fn agent_actions(&self) -> Vec<String> {
+        self.steps
+            .iter()
+            .filter(|s| s.actor == Actor::Agent)
+            .map(|s| s.action.clone())
+            .collect()
+    }
+}
+
+/// Per-step measurements (`--stats`).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct StepStats {
+    /// Time the call waited for the second thread (see [`Config`](crate::reasoner::Config)): for work begun
+    /// before it (the session's first grounding, taking in the time step grounded
+    /// ahead), and for the time step it grounds while this call solves.
+    pub wait: Duration,
+    /// Time the second thread spent on work for this call (not part of the call's
+    /// latency but for the wait: it ran while the robot acted and observed, or while
+    /// this call solved).
+    pub ahead: Duration,
+    /// Grounding time.
+    pub ground: Duration,
+    /// Solving time.
+    pub solve: Duration,
+    /// Ground atoms.
+    pub atoms: u32,
+    /// Ground rules.
+    pub rules: usize,
+}
+
+impl StepStats {
+    /// The step's reasoning latency: waiting, grounding and solving.
+    pub fn latency(&self) -> Duration {
+        self.wait + self.ground + self.solve
+    }
+}
 
 fn literal(f: &str, v: bool) -> String {
     if v { f.to_string() } else { format!("-{f}") }

@@ -37,101 +37,20 @@ use crate::instantiate::eval;
 use crate::instantiate::exec::{Cache, Exec};
 use crate::instantiate::pattern::VarSet;
 use crate::instantiate::plan::PlanCtx;
-use crate::ir::{Aggregate, CondLit, HeadElem, PredId, VarId};
+use crate::ir::PredId;
 use crate::stop::Watch;
-use aspire_base::{HashMap, HashSet, IndexVec, Span};
+use aspire_base::{HashSet, IndexVec, Span};
 use aspire_program::{AtomLit, HeadKind, Symbol, SymbolTable};
 use aspire_syntax::ast::{CmpOp, Sign};
 use smallvec::SmallVec;
 
 pub(crate) mod acc;
+mod rec;
 mod split;
-use acc::{Acc, GroundElem, Key};
+use acc::{Acc, Key};
+use rec::Inst;
+pub use rec::{Rec, RecKind};
 pub use split::{Tables, needs_split, split};
-
-/// What a construct is.
-#[derive(Clone, Debug)]
-pub enum RecKind {
-    /// A body aggregate; `assign` is the guard an assignment binds through.
-    Agg {
-        /// The aggregate.
-        agg: Aggregate,
-        /// The assignment guard.
-        assign: Option<usize>,
-    },
-    /// A body conditional literal.
-    Cond(CondLit),
-    /// A disjunctive head.
-    Disj(Vec<HeadElem>),
-}
-
-#[derive(Debug, Default)]
-struct Inst {
-    key: Key,
-    body: Vec<AtomLit>,
-    coll: Option<Collector>,
-    cond_elems: Vec<(Vec<AtomLit>, Vec<Symbol>)>,
-    disj_elems: Vec<GroundElem>,
-    values: Vec<Symbol>,
-    valued: bool,
-    changed: bool,
-}
-
-/// One construct of the component.
-pub struct Rec {
-    /// What it is.
-    pub kind: RecKind,
-    /// Its global variables (the key of an instance).
-    pub key_vars: Vec<VarId>,
-    /// The predicates that are still incomplete when the construct's unit reaches its
-    /// fixpoint: those of later units of its negative component that its rule reads as
-    /// recursive. The literal part of a conditional literal is decided at the fixpoint,
-    /// and `not a` over such a predicate must keep its literal (and reserve `a`) rather
-    /// than read the missing `a` as false.
-    pub late_open: Vec<PredId>,
-    nvars: usize,
-    dom: PredId,
-    val: Option<PredId>,
-    index: HashMap<Key, u32>,
-    insts: Vec<Inst>,
-}
-
-impl std::fmt::Debug for Rec {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Rec")
-            .field("instances", &self.insts.len())
-            .finish()
-    }
-}
-
-impl Rec {
-    fn new(
-        kind: RecKind,
-        key_vars: Vec<VarId>,
-        nvars: usize,
-        dom: PredId,
-        val: Option<PredId>,
-    ) -> Rec {
-        Rec {
-            kind,
-            key_vars,
-            late_open: Vec::new(),
-            nvars,
-            dom,
-            val,
-            index: HashMap::default(),
-            insts: Vec::new(),
-        }
-    }
-
-    fn inst(&mut self, key: &Key) -> &mut Inst {
-        let i = *self
-            .index
-            .get(key)
-            .expect("an element is accumulated only for a registered instance");
-        &mut self.insts[i as usize]
-    }
-}
 
 /// Adds the buffered element instances to their constructs; returns whether a domain
 /// grew (disjunct atoms are derived as they are found).

@@ -11,7 +11,7 @@
 //! keeps its instances (with their ground bodies) in `#disj…` and collects its
 //! disjuncts, which are emitted at the fixpoint.
 
-use super::{Rec, RecKind};
+use super::rec::{Rec, RecKind};
 use crate::instantiate::domain::Domain;
 use crate::ir::preds::Preds;
 use crate::ir::{AggElem, AtomPat, Head, Lit, PredId, Rule, Sig, Term, VarId};
