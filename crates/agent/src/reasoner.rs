@@ -49,7 +49,7 @@ pub struct Config {
     /// program at every step. [default true: each step grounds only its history, the
     /// time step its horizon adds and its AIA rules, and the solver's program after
     /// fact propagation is smaller than the one-shot program; see docs/PERFORMANCE.md,
-    /// "Agent"]
+    /// "Agent step"]
     pub incremental: bool,
     /// Activity names a session has beyond the ones needed when it is made (each one
     /// makes every step's program bigger; a session without spare names is made anew

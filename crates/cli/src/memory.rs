@@ -1,7 +1,7 @@
 //! The binary's allocator: mimalloc, and clingo's behaviour when memory runs out.
 //!
 //! aspire's grounder and solver allocate many small objects, and mimalloc measured more
-//! than twice as fast as the system allocator on an agent step (docs/PERFORMANCE.md).
+//! than twice as fast as the system allocator on an agent step.
 //! Libraries leave the choice to their embedder.
 //!
 //! When an allocation fails (the system is out of memory, or `ulimit -v` is reached),
