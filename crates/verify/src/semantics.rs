@@ -14,8 +14,9 @@
 //!   `e :- 3 <= [e=2, b=2].` leave `e` external, while `e :- b.` (even with `b`
 //!   underivable) and `e :- 1 <= [e=1, b=1].` define it: this is what clasp's rule
 //!   simplification does when a program is added. One exception, decided for clasp
-//!   (aspire's peer; the lead's bug #5): a weight body in a choice rule or in a
-//!   disjunction of two or more atoms is judged as clasp judges it, each head atom on
+//!   (aspire's peer; `tests/regressions/verify-external-weight-body.aspif`): a weight
+//!   body in a choice rule or in a disjunction of two or more atoms is judged as clasp
+//!   judges it, each head atom on
 //!   its own against the body's slack ([`weight_rule_can_support`]), so
 //!   `a ; e :- 1 <= [e=3, a=3].` defines `e` (clasp rewrites the rule to
 //!   `x :- 1 <= [e=3, a=3].  a ; e :- x.` before it looks at supports), although the

@@ -11,7 +11,8 @@ and `aspire 0 --opt-mode=optN --outf=2 --verify` must report the same optimal mo
 Programs with `#edge` are skipped (aspire's solver does not implement acyclicity yet;
 `--verify` reports its models as not answer sets). Differences in the cost vector's
 length only (clingo leaves out priority levels without ground elements) are counted
-apart. The lead's `cargo test` three-way test supersedes this script.
+apart. The three-way test of tests/tests/differential.rs (`cargo test`) supersedes this
+script.
 """
 import json, os, subprocess, sys
 import clingo
