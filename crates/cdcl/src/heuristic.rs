@@ -1,16 +1,24 @@
-//! EVSIDS decisions with phase saving.
+//! EVSIDS decisions with phase saving, decision classes and domain levels.
 //!
 //! Exponential VSIDS (Moskewicz et al., "Chaff", DAC 2001; the exponential form of
 //! MiniSat 2, Eén & Sörensson 2003): every variable met in conflict analysis has its
 //! activity raised by `inc`, and after each conflict `inc` is divided by `var_decay`, so
 //! older bumps weigh exponentially less. When an activity exceeds 1e100 every activity
 //! and `inc` are scaled down together. The unassigned variable of highest activity is
-//! found with a binary max-heap keyed by `(class, activity)`: a variable of a higher
-//! decision *class* is always decided before one of a lower class (`solve` puts projected
-//! atoms in a higher class for projected enumeration, Gebser, Kaufmann, Schaub, CPAIOR
-//! 2009).
+//! found with a binary max-heap keyed by `(rank, activity)`. The rank orders variables in
+//! two tiers: a variable of a higher decision *class* is always decided before one of a
+//! lower class (`solve` puts projected atoms in a higher class for projected
+//! enumeration, Gebser, Kaufmann, Schaub, CPAIOR 2009), and within a class a variable
+//! of a higher domain *level* before one of a lower level (the domain heuristic's
+//! `level` modifier, `domain.rs`). Both live in one `i32` per variable,
+//! `class · 2¹⁶ + level` with the level an `i16`, so the heap compares one number.
 //!
-//! The sign of a decision, in this order (clasp's `DecisionHeuristic::selectLiteral`):
+//! The activity added by a bump is multiplied by the variable's *factor* (the domain
+//! heuristic's `factor` modifier; 1 unless one is set, and only then is it read).
+//!
+//! The sign of a decision, in this order (clasp's `DecisionHeuristic::selectLiteral`,
+//! whose value hierarchy is "user > saved > preferred > sign score > default"):
+//! - the *user* sign, if the domain heuristic's `sign` modifier set one;
 //! - the *saved* value, if backtracking saved one (phase saving, Pipatsrisawat &
 //!   Darwiche, SAT 2007); only backjumps over at least
 //!   [`Config::save_min_jump`](crate::Config::save_min_jump) levels save, RSat's
@@ -33,6 +41,14 @@ const NONE: u32 = u32::MAX;
 pub(crate) struct Heuristic {
     pub(crate) activity: Vec<f64>,
     pub(crate) class: Vec<u8>,
+    /// Domain level per variable (0 unless a `level` modifier is in force).
+    pub(crate) level: Vec<i16>,
+    /// `class · 2¹⁶ + level`, the first key of the heap.
+    rank: Vec<i32>,
+    /// User sign per variable: 0 none, 1 false, 2 true (the domain heuristic's `sign`).
+    pub(crate) sign: Vec<u8>,
+    /// Bump factor per variable (empty until a factor other than 1 is set).
+    factor: Vec<f64>,
     /// Initial (default) phase per variable.
     pub(crate) phase: Vec<bool>,
     /// Saved value per variable: 0 none, 1 false, 2 true.
@@ -58,6 +74,12 @@ impl Heuristic {
         let old = self.activity.len();
         self.activity.resize(n, 0.0);
         self.class.resize(n, 0);
+        self.level.resize(n, 0);
+        self.rank.resize(n, 0);
+        self.sign.resize(n, 0);
+        if !self.factor.is_empty() {
+            self.factor.resize(n, 1.0);
+        }
         self.phase.resize(n, false);
         self.saved.resize(n, 0);
         self.occ.resize(n, 0);
@@ -69,8 +91,14 @@ impl Heuristic {
 
     #[inline]
     fn better(&self, a: u32, b: u32) -> bool {
-        let (ca, cb) = (self.class[a as usize], self.class[b as usize]);
-        ca > cb || (ca == cb && self.activity[a as usize] > self.activity[b as usize])
+        let (ra, rb) = (self.rank[a as usize], self.rank[b as usize]);
+        ra > rb || (ra == rb && self.activity[a as usize] > self.activity[b as usize])
+    }
+
+    /// The rank of `v` (see the module documentation).
+    #[inline]
+    pub(crate) fn rank(&self, v: Var) -> i32 {
+        self.rank[v.index()]
     }
 
     pub(crate) fn contains(&self, v: Var) -> bool {
@@ -112,16 +140,17 @@ impl Heuristic {
         }
     }
 
-    /// Raises the activity of `v`.
+    /// Raises the activity of `v` by the increment (times its factor, if one is set).
     #[inline]
     pub(crate) fn bump(&mut self, v: Var) {
+        if !self.factor.is_empty() && self.factor[v.index()] != 1.0 {
+            self.raise(v, self.factor[v.index()] * self.inc);
+            return;
+        }
         let a = &mut self.activity[v.index()];
         *a += self.inc;
         if *a > 1e100 {
-            for x in &mut self.activity {
-                *x *= 1e-100;
-            }
-            self.inc *= 1e-100;
+            self.scale_down();
         }
         let i = self.pos[v.index()];
         if i != NONE {
@@ -129,12 +158,28 @@ impl Heuristic {
         }
     }
 
-    /// Raises the activity of `v` by `amount` (a hint; `amount >= 0`).
+    /// Scales every activity and the increment down together (their order is kept).
+    fn scale_down(&mut self) {
+        for x in &mut self.activity {
+            *x *= 1e-100;
+        }
+        self.inc *= 1e-100;
+    }
+
+    /// Adds `amount` to the activity of `v` (a hint, a domain `init` or a bump times a
+    /// factor; it may be negative).
     pub(crate) fn raise(&mut self, v: Var, amount: f64) {
         self.activity[v.index()] += amount;
+        if self.activity[v.index()] > 1e100 {
+            self.scale_down();
+        }
         let i = self.pos[v.index()];
         if i != NONE {
-            self.sift_up(i as usize);
+            if amount >= 0.0 {
+                self.sift_up(i as usize);
+            } else {
+                self.sift_down(i as usize);
+            }
         }
     }
 
@@ -145,17 +190,42 @@ impl Heuristic {
 
     /// Sets the decision class of `v` (higher classes are decided first).
     pub(crate) fn set_class(&mut self, v: Var, class: u8) {
-        if self.class[v.index()] == class {
+        self.class[v.index()] = class;
+        self.update_rank(v);
+    }
+
+    /// Sets the domain level of `v` (within a class, higher levels are decided first).
+    pub(crate) fn set_level(&mut self, v: Var, level: i16) {
+        self.level[v.index()] = level;
+        self.update_rank(v);
+    }
+
+    /// Sets the bump factor of `v`.
+    pub(crate) fn set_factor(&mut self, v: Var, factor: f64) {
+        if self.factor.is_empty() {
+            if factor == 1.0 {
+                return;
+            }
+            self.factor = vec![1.0; self.activity.len()];
+        }
+        self.factor[v.index()] = factor;
+    }
+
+    /// Recomputes the rank of `v` from its class and level and restores the heap.
+    fn update_rank(&mut self, v: Var) {
+        let i = v.index();
+        let rank = ((self.class[i] as i32) << 16) + self.level[i] as i32;
+        if self.rank[i] == rank {
             return;
         }
-        let up = class > self.class[v.index()];
-        self.class[v.index()] = class;
-        let i = self.pos[v.index()];
-        if i != NONE {
+        let up = rank > self.rank[i];
+        self.rank[i] = rank;
+        let p = self.pos[i];
+        if p != NONE {
             if up {
-                self.sift_up(i as usize);
+                self.sift_up(p as usize);
             } else {
-                self.sift_down(i as usize);
+                self.sift_down(p as usize);
             }
         }
     }
@@ -164,6 +234,9 @@ impl Heuristic {
     #[inline]
     pub(crate) fn decision_lit(&self, v: Var) -> Lit {
         let i = v.index();
+        if self.sign[i] != 0 {
+            return v.lit(self.sign[i] == 2);
+        }
         match self.saved[i] {
             1 => v.neg(),
             2 => v.pos(),

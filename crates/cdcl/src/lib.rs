@@ -15,7 +15,9 @@
 //! - `weight`: native weight constraints; `pb`: their normalisation and clausification;
 //! - `propagate`: unit propagation and the propagator fixpoint, backtracking;
 //! - `analyze`: 1-UIP learning, recursive minimisation, glue;
-//! - `heuristic`: EVSIDS with phase saving; `restart`: Luby and glucose restarts;
+//! - `heuristic`: EVSIDS with phase saving, decision classes and levels; `domain`: the
+//!   domain heuristic's conditional modifications of levels, signs, factors and initial
+//!   activities ([`Modification`]); `restart`: Luby and glucose restarts;
 //! - `reduce`: tiered learnt-clause deletion and garbage collection; `simplify`: root
 //!   simplification of clauses and weight constraints;
 //! - `search`: the flat search loop, assumptions and failed-assumption cores,
@@ -43,6 +45,7 @@ mod assign;
 pub mod check;
 mod clause;
 mod config;
+mod domain;
 mod heuristic;
 mod lit;
 mod pb;
@@ -60,6 +63,7 @@ mod weight;
 
 pub use assign::Assignment;
 pub use config::{Config, RestartPolicy};
+pub use domain::{Modification, Modifier};
 pub use lit::{Lit, Value, Var};
 pub use propagator::{
     Context, PRIORITY_DEFAULT, PRIORITY_HIGH, PRIORITY_UNFOUNDED, PropId, Propagator,

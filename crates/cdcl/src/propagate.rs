@@ -227,6 +227,7 @@ impl Solver {
         }
         self.assign.trail.truncate(start);
         self.assign.levels.truncate(level as usize);
+        self.backtrack_domain(start);
         self.qhead = self.qhead.min(start);
         self.weights.backtrack(start as u32);
         self.pending_conflict = None;

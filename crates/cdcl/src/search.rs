@@ -60,6 +60,7 @@ impl Solver {
         if self.unsat || !self.simplify() {
             return SolveResult::Unsat;
         }
+        self.init_domain();
         self.search()
     }
 
@@ -134,6 +135,9 @@ impl Solver {
                 }
             } else if let Some(lit) = self.decide() {
                 self.stats.decisions += 1;
+                if self.domain.is_some() && self.is_domain_var(lit.var()) {
+                    self.stats.domain_decisions += 1;
+                }
                 self.new_level(lit);
             } else if self.final_check() {
                 if self.limit_reached() {
@@ -164,13 +168,16 @@ impl Solver {
 
     /// Picks the next decision literal, or `None` if every variable is assigned.
     fn decide(&mut self) -> Option<Lit> {
+        if self.domain.is_some() {
+            self.sync_domain();
+        }
         if self.config.random_decision_freq > 0.0
             && self.rng.unit() < self.config.random_decision_freq
         {
             let r = self.rng.next_u64();
             if let Some(v) = self.heur.random(r)
                 && self.assign.is_unassigned(v.pos())
-                && self.heur.class[v.index()] == self.best_open_class()
+                && self.heur.rank(v) == self.best_open_rank()
             {
                 return Some(self.heur.decision_lit(v));
             }
@@ -183,12 +190,13 @@ impl Solver {
         None
     }
 
-    fn best_open_class(&self) -> u8 {
+    fn best_open_rank(&self) -> i32 {
         // Only used for random decisions; a linear scan is acceptable there.
-        let mut best = 0;
-        for (i, &c) in self.heur.class.iter().enumerate() {
-            if c > best && self.assign.vals[2 * i] == 0 {
-                best = c;
+        let mut best = i32::MIN;
+        for i in 0..self.assign.num_vars() {
+            let v = crate::lit::Var::new(i as u32);
+            if self.assign.vals[2 * i] == 0 {
+                best = best.max(self.heur.rank(v));
             }
         }
         best

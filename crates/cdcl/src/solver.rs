@@ -17,6 +17,7 @@ use std::time::{Duration, Instant};
 use crate::assign::{Assignment, Reason};
 use crate::clause::{ClauseArena, ClauseRef};
 use crate::config::Config;
+use crate::domain::Domain;
 use crate::heuristic::Heuristic;
 use crate::lit::{Lit, Value, Var};
 use crate::propagator::{Context, PropId, Propagator};
@@ -87,6 +88,8 @@ pub struct Solver {
     pub(crate) bins: BinWatches,
     pub(crate) weights: WeightStore,
     pub(crate) heur: Heuristic,
+    /// The domain heuristic's modifications, once there are any (`domain.rs`).
+    pub(crate) domain: Option<Box<Domain>>,
     pub(crate) rng: Rng,
     pub(crate) props: Vec<PropSlot>,
     /// Propagator ids in priority order.
@@ -201,6 +204,7 @@ impl Solver {
             bins: Vec::new(),
             weights: WeightStore::default(),
             heur,
+            domain: None,
             rng,
             props: Vec::new(),
             prop_order: Vec::new(),

@@ -5,6 +5,8 @@
 pub struct Stats {
     /// Decisions (choices), assumptions excluded.
     pub decisions: u64,
+    /// Decisions on variables with a domain heuristic modification (`domain.rs`).
+    pub domain_decisions: u64,
     /// Conflicts met.
     pub conflicts: u64,
     /// Restarts done.
