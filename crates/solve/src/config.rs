@@ -50,6 +50,42 @@ pub enum OptStrategy {
     Usc,
 }
 
+/// The modifier that clasp's `--dom-mod=<mod>,<pick>` applies to a class of atoms
+/// (`domain.rs`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DefaultModifier {
+    /// `level`: a level.
+    Level,
+    /// `pos`: the sign true.
+    Pos,
+    /// `true`: a level and the sign true.
+    True,
+    /// `neg`: the sign false.
+    Neg,
+    /// `false`: a level and the sign false.
+    False,
+    /// `init`: an initial activity.
+    Init,
+    /// `factor`: a bump factor.
+    Factor,
+}
+
+/// The atoms a [`DefaultModifier`] applies to (clasp's `<pick>`): every atom when no
+/// class is chosen, else the atoms of the chosen classes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct AtomPick {
+    /// `scc`: atoms on a positive cycle.
+    pub scc: bool,
+    /// `hcc`: atoms of a component that is not head-cycle-free.
+    pub hcc: bool,
+    /// `disj`: atoms of a disjunctive head on a positive cycle.
+    pub disj: bool,
+    /// `opt`: the literals of minimize statements.
+    pub opt: bool,
+    /// `show`: the shown atoms.
+    pub show: bool,
+}
+
 /// Options of [`Solver`](crate::Solver).
 #[derive(Clone, Debug)]
 pub struct SolveConfig {
@@ -77,6 +113,13 @@ pub struct SolveConfig {
     /// Atoms over which brave and cautious consequences are computed (the shown atoms,
     /// typically); `None` for all atoms. [default: None]
     pub consequence_atoms: Option<Vec<Atom>>,
+    /// Whether the program's `#heuristic` directives modify the decision heuristic
+    /// (clasp's `--heuristic=Domain`; without it they are ignored, as clingo ignores
+    /// them). Read when a program is added, like the core options. [default: false]
+    pub domain: bool,
+    /// With `domain`, a modifier for every atom of a class that no directive modifies
+    /// (`--dom-mod`). [default: none]
+    pub dom_mod: Option<(DefaultModifier, AtomPick)>,
 }
 
 impl Default for SolveConfig {
@@ -91,6 +134,8 @@ impl Default for SolveConfig {
             opt_strategy: OptStrategy::default(),
             core_budget: 5_000,
             consequence_atoms: None,
+            domain: false,
+            dom_mod: None,
         }
     }
 }

@@ -11,6 +11,8 @@
 //!   attached only to non-trivial SCCs;
 //! - `minimal`: the minimality check of non-head-cycle-free disjunctive programs;
 //! - `edge`: the acyclicity propagator of `#edge` directives;
+//! - `domain`: `#heuristic` directives (and `--dom-mod`) as the core's domain heuristic
+//!   modifications, with `--heuristic=Domain`;
 //! - `enumerate`: enumeration by decision flipping, projection, brave and cautious
 //!   consequences;
 //! - `objective`, `minimize`, `optimize`: priority levels, the branch-and-bound
@@ -23,6 +25,7 @@
 #![allow(clippy::needless_range_loop, clippy::type_complexity)]
 
 mod config;
+mod domain;
 mod edge;
 mod enumerate;
 mod external;
@@ -39,6 +42,8 @@ mod unfounded;
 
 pub use aspire_cdcl::Config as CdclConfig;
 pub use aspire_cdcl::RestartPolicy;
-pub use config::{EnumMode, OptMode, OptStrategy, Projection, SolveConfig};
+pub use config::{
+    AtomPick, DefaultModifier, EnumMode, OptMode, OptStrategy, Projection, SolveConfig,
+};
 pub use model::{Model, ModelKind, Satisfiability, SolveSummary};
 pub use solver::{SolveError, SolveStats, Solver};

@@ -68,6 +68,8 @@ pub struct SolveStats {
     pub ufs_atoms: u64,
     /// Choices (decisions).
     pub choices: u64,
+    /// Choices on variables the domain heuristic modifies (clasp's `DomChoices`).
+    pub domain_choices: u64,
     /// Conflicts.
     pub conflicts: u64,
     /// Restarts.
@@ -141,6 +143,8 @@ pub struct Solver {
     /// The acyclicity propagator of the `#edge` directives (`edge.rs`), once there are
     /// edges.
     pub(crate) acyclicity: Option<PropId>,
+    /// The atoms the domain heuristic modifies (`domain.rs`).
+    pub(crate) domain_atoms: crate::domain::DomainAtoms,
 }
 
 impl std::fmt::Debug for Solver {
@@ -217,6 +221,7 @@ impl Solver {
             bound_act: None,
             time_limit: None,
             acyclicity: None,
+            domain_atoms: Default::default(),
         }
     }
 
@@ -277,6 +282,7 @@ impl Solver {
             weight_constraints: self.sat.num_weight_constraints() as u64,
             ufs_atoms: self.ufs_atoms as u64,
             choices: st.decisions,
+            domain_choices: st.domain_decisions,
             conflicts: st.conflicts,
             restarts: st.restarts,
             learnt: st.learnt_clauses,

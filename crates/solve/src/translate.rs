@@ -80,7 +80,7 @@ impl Solver {
     /// With `pos`, the body's structure lists its positive atoms (the unfounded-set and
     /// minimality checks read it; elsewhere it stays empty, as nothing reads it); with
     /// `keep`, the body's sorted solver literals come back too (for shifting).
-    fn normal_body(
+    pub(crate) fn normal_body(
         &mut self,
         lits: &[AtomLit],
         pos: bool,
@@ -482,6 +482,8 @@ impl Solver {
         for &l in &p.assumptions {
             self.program_assumptions.push(self.lit(l));
         }
+        // `#heuristic` directives, with `--heuristic=Domain` (`domain.rs`).
+        self.add_heuristics(p, &scc);
         Ok(())
     }
 
