@@ -198,6 +198,11 @@ snap!(
     heuristic_and_edge,
     "{ a; b }. #heuristic a. [2@1, level] #heuristic b : a. [1, sign] #edge (1,2) : a. #edge (x,y)."
 );
+// gringo ignores a heuristic directive with a negative priority.
+snap!(
+    heuristic_negative_priority,
+    "{ a }. #heuristic a. [1@-1, level] #heuristic a. [2@0, sign]"
+);
 
 // CR-rules.
 snap!(

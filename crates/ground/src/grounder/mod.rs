@@ -505,7 +505,16 @@ impl Grounder {
         }
 
         // 2. Components in topological order, then 3. the statements without heads.
-        let (components, headless) = crate::analyze::order::components(&rules, symbols);
+        let (components, mut headless) = crate::analyze::order::components(&rules, symbols);
+        // gringo emits the `#heuristic` statements in the reverse of their program order
+        // (the instances of one statement in order), and clasp's domain heuristic breaks
+        // a tie of equal priorities by that order: the same order gives the same ties.
+        let slots: Vec<usize> = (0..headless.len())
+            .filter(|&k| matches!(rules[headless[k]].head, Head::Heuristic { .. }))
+            .collect();
+        for k in 0..slots.len() / 2 {
+            headless.swap(slots[k], slots[slots.len() - 1 - k]);
+        }
         let watch = Watch::new(self.stop.clone());
         let mut ctx = fixpoint::Ctx {
             domains: &mut self.domains,

@@ -397,6 +397,11 @@ impl HeadPlan {
                 let (Some(w), Some(p)) = (w.as_int(), p.as_int()) else {
                     return false;
                 };
+                // gringo ignores a directive with a negative priority (its info
+                // "heuristic directive ignored"); aspif priorities are unsigned.
+                let Ok(p) = u32::try_from(p) else {
+                    return true;
+                };
                 let modifier = match ex.symbols.get(m) {
                     SymbolRef::Fun { name, args: [], .. } => match ex.symbols.str(name) {
                         "level" => HeuristicModifier::Level,
@@ -419,7 +424,7 @@ impl HeadPlan {
                 if let Some(i) = body.iter().rposition(|&l| l == a.pos()) {
                     body.remove(i);
                 }
-                ex.em.heuristic(modifier, a, w, p.max(0) as u32, body);
+                ex.em.heuristic(modifier, a, w, p, body);
                 true
             }
             HeadPlan::Edge { u, v } => {
