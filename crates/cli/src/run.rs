@@ -88,6 +88,8 @@ pub fn options(args: &Args, consts: Vec<(String, String)>) -> Options {
             Some(args::OptStrategy::Usc) => OptStrategy::Usc,
             None => OptStrategy::default(),
         },
+        domain: search.heuristic == Some(args::Heuristic::Domain),
+        dom_mod: search.dom_mod.flatten(),
         ..SolveConfig::default()
     };
     let ground = aspire_ground::Config {

@@ -118,14 +118,13 @@ fn warnings(args: &Args, ctl: &Control) {
     if args.opt_mode == args::OptMode::Enum && args.opt_bounds.is_empty() && minimize {
         eout!("*** Warn : (aspire): opt-mode=enum: No bound given, optimize statement ignored.");
     }
-    if args.dom_rec {
+    let search = args.search.effective();
+    let domain = search.heuristic == Some(args::Heuristic::Domain);
+    if args.dom_rec && !domain {
         eout!("*** Warn : (aspire): Reasoning mode requires domain heuristic and is ignored.");
     }
-    let domain = args.search.effective().heuristic == Some(args::Heuristic::Domain);
-    if domain && !ctl.program().heuristics.is_empty() {
-        eout!(
-            "*** Warn : (aspire): #heuristic directives are not yet implemented; --heuristic=Domain searches as Vsids"
-        );
+    if search.dom_mod.flatten().is_some() && !domain {
+        eout!("*** Warn : (aspire): Domain options require heuristic 'Domain'!");
     }
     let consequences = args.enum_mode != args::EnumMode::Models;
     if consequences && minimize && args.opt_mode != args::OptMode::Ignore {
@@ -380,7 +379,12 @@ fn stats_lines(ctl: &Control, level: u8) -> Vec<(String, String)> {
     let mut v = Vec::new();
     if let Some(solver) = ctl.solver() {
         let st = solver.stats();
-        v.push(("Choices".into(), st.choices.to_string()));
+        // clingo adds the domain heuristic's choices when there are any.
+        let choices = match st.domain_choices {
+            0 => st.choices.to_string(),
+            d => format!("{:<8} (Domain: {d})", st.choices),
+        };
+        v.push(("Choices".into(), choices));
         v.push(("Conflicts".into(), st.conflicts.to_string()));
         v.push(("Restarts".into(), st.restarts.to_string()));
         v.push(("Lemmas".into(), st.learnt.to_string()));
@@ -431,7 +435,18 @@ fn stats_tree(ctl: &Control) -> StatValue {
                 ("Restarts", Int(st.restarts)),
             ]),
         ),
-        ("More", m(vec![("Lemma", m(vec![("Sum", Int(st.learnt))]))])),
+        (
+            "More",
+            // clingo counts the domain heuristic's choices when it is in use.
+            m(if ctl.options().solve.domain {
+                vec![
+                    ("DomChoices", Int(st.domain_choices)),
+                    ("Lemma", m(vec![("Sum", Int(st.learnt))])),
+                ]
+            } else {
+                vec![("Lemma", m(vec![("Sum", Int(st.learnt))]))]
+            }),
+        ),
         (
             "LP",
             m(vec![

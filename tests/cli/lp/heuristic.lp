@@ -1,3 +1,3 @@
-% A heuristic directive (the domain heuristic is not yet implemented).
+% A heuristic directive (applied with --heuristic=Domain, ignored without).
 { a }.
 #heuristic a. [1, true]

@@ -53,10 +53,63 @@ pub(crate) fn heuristic(s: &mut Search, v: &str) -> Result<(), Bad> {
         5 => Heuristic::Vsids(None),
         _ => {
             return Err(refused(
-                "aspire decides with Vsids (EVSIDS) only; Domain is accepted and searches as Vsids",
+                "aspire decides with Vsids (EVSIDS) or Domain (EVSIDS with #heuristic)",
             ));
         }
     });
+    Ok(())
+}
+
+/// `--dom-mod=no|<mod>[,<pick>]`: the modifier as a keyword or its number (1..7), then
+/// either a number (the bit set of picks, below 32) or a list of pick keywords.
+pub(crate) fn dom_mod(s: &mut Search, v: &str) -> Result<(), Bad> {
+    use aspire_solve::{AtomPick, DefaultModifier as M};
+    if is_off(v) {
+        s.dom_mod = Some(None);
+        return Ok(());
+    }
+    const MODS: [&str; 7] = ["level", "pos", "true", "neg", "false", "init", "factor"];
+    const ALL: [M; 7] = [
+        M::Level,
+        M::Pos,
+        M::True,
+        M::Neg,
+        M::False,
+        M::Init,
+        M::Factor,
+    ];
+    const PICKS: [&str; 6] = ["all", "scc", "hcc", "disj", "opt", "show"];
+    let mut t = Tokens::new(v);
+    let m = if t.peek().is_some_and(|c| c >= 'A') {
+        t.word(&MODS).ok_or(Bad::Invalid)?
+    } else {
+        let n = t
+            .uint()
+            .filter(|n| (1..8).contains(n))
+            .ok_or(Bad::Invalid)?;
+        n as usize - 1
+    };
+    // The bits of clasp's `DomPref`: scc 1, hcc 2, disj 4, opt 8, show 16 (all is 0).
+    let mut bits = 0u64;
+    if t.peek().is_some_and(|c| c.is_ascii_digit()) {
+        bits = t.uint().filter(|&n| n < 32).ok_or(Bad::Invalid)?;
+    } else {
+        while !t.is_empty() {
+            let k = t.word(&PICKS).ok_or(Bad::Invalid)?;
+            if k > 0 {
+                bits |= 1 << (k - 1);
+            }
+        }
+    }
+    t.done().ok_or(Bad::Invalid)?;
+    let pick = AtomPick {
+        scc: bits & 1 != 0,
+        hcc: bits & 2 != 0,
+        disj: bits & 4 != 0,
+        opt: bits & 8 != 0,
+        show: bits & 16 != 0,
+    };
+    s.dom_mod = Some(Some((ALL[m], pick)));
     Ok(())
 }
 
@@ -441,6 +494,13 @@ mod tests {
             (rand_freq, "0.5x"),
             (sign_def, "foo"),
             (sign_def, "asp,1"),
+            (dom_mod, "foo"),
+            (dom_mod, "level,foo"),
+            (dom_mod, "8"),
+            (dom_mod, "true,32"),
+            (dom_mod, "true,"),
+            (dom_mod, "no,show"),
+            (dom_mod, "true,show,14"),
         ] {
             assert_eq!(apply(f, v), Err(Bad::Invalid), "{v}");
         }
@@ -469,6 +529,25 @@ mod tests {
         assert!(!apply(sign_fix, "1").unwrap().cdcl().phase_saving);
         assert!(matches!(apply(heuristic, "Berkmin"), Err(Bad::Refused(_))));
         assert!(matches!(apply(restarts, "x,100,1.5"), Err(Bad::Refused(_))));
+    }
+
+    #[test]
+    fn dom_mod_values() {
+        use aspire_solve::{AtomPick, DefaultModifier as M};
+        let dm = |v| apply(dom_mod, v).unwrap().dom_mod.unwrap();
+        let show = AtomPick {
+            show: true,
+            ..AtomPick::default()
+        };
+        assert_eq!(dm("true,show"), Some((M::True, show)));
+        assert_eq!(dm("3,show"), Some((M::True, show)));
+        assert_eq!(dm("pos,all,show"), Some((M::Pos, show)));
+        assert_eq!(dm("level"), Some((M::Level, AtomPick::default())));
+        assert_eq!(dm("level,all"), Some((M::Level, AtomPick::default())));
+        let p = dm("false,14").unwrap().1;
+        assert!(p.hcc && p.disj && p.opt && !p.scc && !p.show);
+        assert_eq!(dm("no"), None);
+        assert_eq!(dm("0"), None);
     }
 
     #[test]

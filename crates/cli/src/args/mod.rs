@@ -403,6 +403,15 @@ where
         _ => {
             let mut a = Args::default();
             CLINGO.parse(&argv, &mut a)?;
+            // With the domain heuristic, clingo's `domRec` enumerates the models that are
+            // minimal with respect to the heuristic's signs: another output, not ignored.
+            if a.dom_rec && a.search.effective().heuristic == Some(Heuristic::Domain) {
+                return Err(ArgError::Refused {
+                    option: "enum-mode",
+                    value: "domRec".to_string(),
+                    why: "domain-based enumeration (domRec) is not implemented".to_string(),
+                });
+            }
             Ok(if let Some(level) = a.help {
                 Command::Help(level)
             } else if a.version {

@@ -5,7 +5,8 @@
 //! | clasp                         | aspire                                             |
 //! |-------------------------------|----------------------------------------------------|
 //! | `--heuristic=Vsids[,n]`       | EVSIDS, `var_decay` = clasp's decay (`92` → 0.92)  |
-//! | `--heuristic=Domain`          | EVSIDS (`#heuristic` is not yet implemented)       |
+//! | `--heuristic=Domain`          | EVSIDS with `#heuristic` (`SolveConfig::domain`)   |
+//! | `--dom-mod=<mod>,<pick>`      | `SolveConfig::dom_mod` (with Domain)               |
 //! | `--restarts=L,n`              | Luby's sequence, `luby_unit` = n                   |
 //! | `--restarts=D,n,K`            | glucose restarts, fast EMA 2/(n+1), margin 1/K     |
 //! | `--restarts=no`               | no restarts                                        |
@@ -32,8 +33,8 @@ use aspire_solve::CdclConfig;
 pub enum Heuristic {
     /// EVSIDS with the given decay (`None`: aspire's default).
     Vsids(Option<f64>),
-    /// clasp's domain heuristic: accepted, searches as Vsids (`#heuristic` directives are
-    /// not yet implemented, and a warning says so when the program has any).
+    /// clasp's domain heuristic: EVSIDS modified by the program's `#heuristic`
+    /// directives (and `--dom-mod`).
     Domain,
 }
 
@@ -109,6 +110,8 @@ pub struct Search {
     pub seed: Option<u64>,
     /// `--opt-strategy`.
     pub opt_strategy: Option<OptStrategy>,
+    /// `--dom-mod` (`Some(None)` for `no`).
+    pub dom_mod: Option<Option<(aspire_solve::DefaultModifier, aspire_solve::AtomPick)>>,
 }
 
 impl Search {
@@ -129,6 +132,7 @@ impl Search {
             score_res: self.score_res.or(p.score_res),
             seed: self.seed,
             opt_strategy: self.opt_strategy,
+            dom_mod: self.dom_mod,
         }
     }
 

@@ -290,7 +290,7 @@ pub(crate) const CLINGO: Table<Args> = Table {
                 "Configure decision heuristic\n\
                 <heu>: {Vsids|Domain}[,<n>]\n  \
                 Vsids  : EVSIDS (Use 1.0/0.<n> as decay factor  [95])\n  \
-                Domain : accepted; searches as Vsids (#heuristic is not yet implemented)",
+                Domain : EVSIDS modified by #heuristic directives and --dom-mod",
             ),
         off("init-moms", Flag, |_, v| {
             off_only(v, "activities start at zero")
@@ -338,9 +338,15 @@ pub(crate) const CLINGO: Table<Args> = Table {
             off_only(v, "there is no negative-antecedent preference")
         })
         .neg(),
-        off("dom-mod", Required, |_, v| {
-            off_only(v, "the domain heuristic is not yet implemented")
-        }),
+        o("dom-mod", Required, |a, v| s::dom_mod(&mut a.search, v)).help(
+            1,
+            SEARCH,
+            "<arg>",
+            "Default modification for domain heuristic\n\
+                (no|<mod>[,<pick>])\n  \
+                <mod>  : Modifier {level|pos|true|neg|false|init|factor}\n  \
+                <pick> : Apply <mod> to (all | <list {scc|hcc|disj|opt|show}>) atoms",
+        ),
         o("save-progress", Implicit("1"), |a, v| {
             s::save_progress(&mut a.search, v)
         })
