@@ -1,0 +1,35 @@
+% blocks world: 16 blocks, seed 3, horizon 20 (benches/heuristic/gen.py)
+#const t = 20.
+block(b1;b2;b3;b4;b5;b6;b7;b8;b9;b10;b11;b12;b13;b14;b15;b16).
+init(on(b1,b7)).
+init(on(b10,table)).
+init(on(b11,b12)).
+init(on(b12,b5)).
+init(on(b13,table)).
+init(on(b14,b11)).
+init(on(b15,b16)).
+init(on(b16,table)).
+init(on(b2,b1)).
+init(on(b3,table)).
+init(on(b4,b14)).
+init(on(b5,table)).
+init(on(b6,table)).
+init(on(b7,b4)).
+init(on(b8,b10)).
+init(on(b9,table)).
+goal(on(b1,b4)).
+goal(on(b10,b7)).
+goal(on(b11,table)).
+goal(on(b12,b5)).
+goal(on(b13,table)).
+goal(on(b14,table)).
+goal(on(b15,b1)).
+goal(on(b16,b6)).
+goal(on(b2,b14)).
+goal(on(b3,b8)).
+goal(on(b4,b9)).
+goal(on(b5,b11)).
+goal(on(b6,b10)).
+goal(on(b7,b12)).
+goal(on(b8,table)).
+goal(on(b9,table)).
