@@ -433,9 +433,8 @@ fn lp_programs() {
 /// `ASPIRE_DIFF_CLASSES` picks some of them (a comma-separated list of `negated`,
 /// `nested`, `show`; default all).
 #[test]
-#[ignore = "fails until the grounder's fixes land (branch trust-ground): conditional \
-            literals with `not` inside, `_` in negated literals of conditions, nested \
-            `| |x| |`, show conditions under brave/cautious/--project; run with --ignored"]
+#[ignore = "open disagreements with the oracle under --project=show on programs with \
+            show conditions (seeds 3, 23, 32, 39 of lpx); run with --ignored"]
 fn lp_extended_programs() {
     let classes = std::env::var("ASPIRE_DIFF_CLASSES").unwrap_or_default();
     let on = |c: &str| classes.is_empty() || classes.split(',').any(|x| x.trim() == c);
