@@ -65,7 +65,14 @@ pub struct Tables<'a> {
 }
 
 impl Tables<'_> {
-    fn pseudo(&mut self, name: String, arity: usize) -> PredId {
+    /// A new pseudo-predicate named `prefix` and a number no other predicate has.
+    ///
+    /// The number matters: the copies of one rule that pool expansion makes share
+    /// their constructs' ids and origin, may be split in different components, and
+    /// each copy must keep its own instances (a shared domain feeds one copy's
+    /// instances to the other's accumulate rules, which have no table for them).
+    fn pseudo(&mut self, prefix: String, arity: usize) -> PredId {
+        let name = format!("{prefix}_{}", self.preds.len());
         let name = self.symbols.strings_mut().intern(&name);
         let p = self.preds.intern(Sig {
             name,
@@ -257,10 +264,7 @@ pub fn split(
     let key_vars: Vec<VarId> = bound.iter().collect();
     let key: Vec<Term> = key_vars.iter().map(|&v| Term::Var(v)).collect();
     let rec = recs.len() as u32;
-    let dom = t.pseudo(
-        format!("#disj{}_{}", rule.origin.raw(), recs.len()),
-        key.len(),
-    );
+    let dom = t.pseudo(format!("#disj{}", rule.origin.raw()), key.len());
     out.push(Rule {
         head: Head::Register {
             rec,
