@@ -200,7 +200,9 @@ fn run_case(case: &Case) -> Outcome {
 
 /// The kind of a disagreement, for the summary.
 fn class(msg: &str, tags: &[&str]) -> String {
-    let kind = if msg.contains("WITNESSES DISAGREE") {
+    let kind = if msg.starts_with("panicked") {
+        "a panic"
+    } else if msg.contains("WITNESSES DISAGREE") {
         "the witnesses disagree"
     } else if msg.contains("the non-ground check rejects") {
         "the non-ground check rejects a model"
@@ -263,7 +265,19 @@ fn run_family(family: &str, cases: impl Iterator<Item = Case>, write_regressions
     let mut t = Tally::default();
     let (mut written, mut unwritten) = (0, 0);
     for case in cases {
-        let o = run_case(&case);
+        // A panic anywhere in the pipeline is a failure of this program (a crash is a
+        // bug as much as a wrong answer), reported and written like the others.
+        let o = std::panic::catch_unwind(|| run_case(&case)).unwrap_or_else(|e| {
+            let msg = e
+                .downcast_ref::<String>()
+                .cloned()
+                .or_else(|| e.downcast_ref::<&str>().map(|s| s.to_string()))
+                .unwrap_or_default();
+            Outcome {
+                failures: vec![("(any)".to_string(), format!("panicked: {msg}"))],
+                ..Outcome::default()
+            }
+        });
         t.programs += 1;
         t.three_way += u64::from(o.three_way);
         t.runs += o.tasks.len() as u64;
@@ -433,8 +447,6 @@ fn lp_programs() {
 /// `ASPIRE_DIFF_CLASSES` picks some of them (a comma-separated list of `negated`,
 /// `nested`, `show`; default all).
 #[test]
-#[ignore = "open disagreements with the oracle under --project=show on programs with \
-            show conditions (seeds 3, 23, 32, 39 of lpx); run with --ignored"]
 fn lp_extended_programs() {
     let classes = std::env::var("ASPIRE_DIFF_CLASSES").unwrap_or_default();
     let on = |c: &str| classes.is_empty() || classes.split(',').any(|x| x.trim() == c);

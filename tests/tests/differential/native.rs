@@ -156,6 +156,13 @@ pub fn solve_lp(text: &str, task: Task) -> Result<Run, String> {
     }
     ctl.add_text("differential.lp", text);
     ctl.ground().map_err(|e| format!("grounding failed: {e}"))?;
+    // The atoms of the program the judge's witnesses see ([`ground_lp`] makes the same
+    // one). `shown_atoms` below gives every compound output condition an atom of its
+    // own after these, defined by one rule each: a conservative extension, so what a
+    // model says about the grounded atoms must still be an answer set of that program,
+    // and the shown outputs (which the judge compares too) say whether the new atoms
+    // were right.
+    let grounded = ctl.program().atom_count;
     // What the CLI configures once the output table is known.
     let mut config = ctl.options().solve.clone();
     match task {
@@ -229,6 +236,9 @@ pub fn solve_lp(text: &str, task: Task) -> Result<Run, String> {
     }
     .map_err(|e| format!("solving failed: {e}"))?;
     let mut run = finish(models, summary, task)?;
+    for m in &mut run.models {
+        m.atoms.retain(|a| a.get() <= grounded);
+    }
     run.shown = shown;
     run.nonground = rejected;
     run.undecided = undecided;
