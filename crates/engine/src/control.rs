@@ -76,8 +76,9 @@ pub enum Error {
     Ground,
     /// The ground program is not acceptable to the solver.
     Solve(String),
-    /// A cumulative control's solving half is lent out
-    /// ([`crate::Cumulative::lend_solver`]): solving and changing externals wait until
+    /// The solver is lent out ([`Control::lend_solver`], a running
+    /// [`crate::SolveHandle`], or a cumulative control's solving half,
+    /// [`crate::Cumulative::lend_solver`]): solving and changing externals wait until
     /// it is back.
     Lent,
     /// Grounding stopped at the deadline of [`Control::set_ground_stop`].
@@ -108,7 +109,7 @@ pub struct Control {
     pub(crate) sources: SourceMap,
     pub(crate) symbols: SymbolTable,
     pub(crate) diagnostics: Diagnostics,
-    loader: Loader,
+    pub(crate) loader: Loader,
     /// Index into `loader.loaded` of the first text not yet handed to the grounder.
     added: usize,
     pub(crate) grounder: Grounder,
@@ -131,6 +132,13 @@ pub struct Control {
     /// Copies of the programs handed to the grounder, when asked to keep them
     /// ([`Control::keep_programs`]).
     kept: Option<Vec<aspire_syntax::ast::Program>>,
+    /// Whether the solver is lent out ([`Control::lend_solver`]).
+    pub(crate) lent: bool,
+    /// The atoms known to be facts and the external atoms not yet released, for the
+    /// symbolic atoms.
+    pub(crate) atom_kinds: crate::symbolic::AtomKinds,
+    /// The number of parts made for atoms that the backend declared by symbol.
+    pub(crate) backend_parts: u32,
 }
 
 impl fmt::Debug for Control {
@@ -172,6 +180,9 @@ impl Control {
             const_decls: Vec::new(),
             time_limit: None,
             kept: None,
+            lent: false,
+            atom_kinds: crate::symbolic::AtomKinds::default(),
+            backend_parts: 0,
         }
     }
 
@@ -306,6 +317,13 @@ impl Control {
     /// The options.
     pub fn options(&self) -> &Options {
         &self.options
+    }
+
+    /// Changes the number of models of later solve calls (0 for all; clingo's `-n`).
+    pub fn set_models(&mut self, models: u64) {
+        self.options.models = models;
+        let config = self.options.solve.clone();
+        self.set_solve_config(config);
     }
 
     /// Changes the solver options for later solve calls.
@@ -476,7 +494,7 @@ impl Control {
     }
 
     /// Makes a grounding step part of the program and of the next increment.
-    fn take_in(&mut self, delta: GroundProgram) -> &GroundProgram {
+    pub(crate) fn take_in(&mut self, delta: GroundProgram) -> &GroundProgram {
         self.index_atoms(&delta);
         if self.solver.is_none()
             && self.increment.is_empty()
@@ -505,6 +523,7 @@ impl Control {
         for &(a, s) in &delta.atom_names {
             self.atom_index.insert(s, a);
         }
+        self.atom_kinds.note(delta);
     }
 
     /// Adds a ground program directly (aspif input): it bypasses the grounder and is

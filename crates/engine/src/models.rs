@@ -6,7 +6,7 @@
 
 use crate::control::Control;
 use aspire_base::{HashMap, HashSet};
-use aspire_program::{Atom, GroundProgram, Output, Symbol};
+use aspire_program::{Atom, AtomLit, GroundProgram, Output, Symbol};
 use aspire_solve::Model;
 
 impl Control {
@@ -151,5 +151,169 @@ impl Control {
             .binary_search_by_key(&atom, |(a, _)| *a)
             .ok()
             .map(|i| self.program.atom_names[i].1)
+    }
+}
+
+/// Which symbols [`ModelView::symbols`] lists (clingo's `Model.symbols` flags; several
+/// may be set).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Select {
+    /// Every true atom, shown or not (facts too when they are numbered, see
+    /// [`crate::SymbolicAtoms`]).
+    pub atoms: bool,
+    /// The terms of `#show t : body.` statements whose condition holds.
+    pub terms: bool,
+    /// What clingo prints: the shown atoms and the shown terms.
+    pub shown: bool,
+}
+
+impl Select {
+    /// The shown atoms and terms (`shown=True`).
+    pub const SHOWN: Select = Select {
+        atoms: false,
+        terms: false,
+        shown: true,
+    };
+    /// Every true atom (`atoms=True`).
+    pub const ATOMS: Select = Select {
+        atoms: true,
+        terms: false,
+        shown: false,
+    };
+    /// The shown terms (`terms=True`).
+    pub const TERMS: Select = Select {
+        atoms: false,
+        terms: true,
+        shown: false,
+    };
+}
+
+/// A model read through its control: its symbols, membership and costs, with clingo's
+/// names (`Model.symbols`, `contains`, `is_true`, `cost`, `number`,
+/// `optimality_proven`). From [`Control::view`].
+///
+/// # Example
+/// ```
+/// use aspire_engine::{Control, Options, Select};
+/// let mut ctl = Control::new(Options::default());
+/// ctl.add("base", &[], "p(1..2). { q }. :~ q. [1@0] #show p/1.").expect("parses");
+/// ctl.ground().expect("grounds");
+/// let q = ctl.symbols_mut().constant_str("q", false);
+/// let mut last = None;
+/// ctl.solve(&[], &mut |ctl, model| {
+///     // Each improving model is reported; the last one is optimal.
+///     let m = ctl.view(model);
+///     let shown: Vec<String> =
+///         m.symbols(Select::SHOWN).iter().map(|&s| ctl.symbols().to_string(s)).collect();
+///     last = Some((shown, m.contains(q), m.cost().to_vec()));
+///     true
+/// })
+/// .expect("solves");
+/// let (shown, has_q, cost) = last.expect("a model");
+/// assert_eq!(shown, ["p(1)", "p(2)"]);
+/// assert!(!has_q);
+/// assert_eq!(cost, [0]);
+/// ```
+#[derive(Copy, Clone)]
+pub struct ModelView<'a> {
+    ctl: &'a Control,
+    model: &'a Model,
+}
+
+impl std::fmt::Debug for ModelView<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ModelView")
+            .field("number", &self.model.number)
+            .field("atoms", &self.model.atoms.len())
+            .finish()
+    }
+}
+
+impl<'a> ModelView<'a> {
+    /// The symbols `select` asks for: true atoms (in atom order), then shown terms,
+    /// then shown symbols (in output-table order), each symbol once.
+    pub fn symbols(&self, select: Select) -> Vec<Symbol> {
+        let mut out = Vec::new();
+        let mut seen = HashSet::new();
+        if select.atoms {
+            for &a in &self.model.atoms {
+                if let Some(s) = self.ctl.symbol_of(a)
+                    && self.ctl.symbolic_atoms().get(s).is_some()
+                    && seen.insert(s)
+                {
+                    out.push(s);
+                }
+            }
+        }
+        if select.terms || select.shown {
+            for o in &self.ctl.program.outputs {
+                let holds = o
+                    .condition
+                    .iter()
+                    .all(|&l| self.model.contains(l.atom()) == l.is_positive());
+                if !holds || (!select.shown && self.is_atom_entry(o)) {
+                    continue;
+                }
+                if seen.insert(o.symbol) {
+                    out.push(o.symbol);
+                }
+            }
+        }
+        out
+    }
+
+    /// Whether an output entry shows an atom as itself (`#show p/1.`, or an atom shown
+    /// by default), rather than a term of `#show t : body.`.
+    fn is_atom_entry(&self, o: &Output) -> bool {
+        match (self.ctl.atom_of(o.symbol), o.condition.as_slice()) {
+            (Some(a), [l]) => *l == a.pos(),
+            (Some(a), []) => self.ctl.is_fact(a),
+            _ => false,
+        }
+    }
+
+    /// Whether the atom named `symbol` is true (false if no atom has that name).
+    pub fn contains(&self, symbol: Symbol) -> bool {
+        self.ctl
+            .atom_of(symbol)
+            .is_some_and(|a| self.model.contains(a))
+    }
+
+    /// Whether a literal is true in the model.
+    pub fn is_true(&self, literal: AtomLit) -> bool {
+        self.model.contains(literal.atom()) == literal.is_positive()
+    }
+
+    /// The cost of each priority level, most important first (empty without an
+    /// objective).
+    pub fn cost(&self) -> &'a [i64] {
+        &self.model.costs
+    }
+
+    /// The priority of each entry of [`ModelView::cost`].
+    pub fn priorities(&self) -> &'a [i32] {
+        &self.model.priorities
+    }
+
+    /// The number of the model in its solve call (1 for the first).
+    pub fn number(&self) -> u64 {
+        self.model.number
+    }
+
+    /// Whether the model is known to be optimal.
+    pub fn optimality_proven(&self) -> bool {
+        self.model.optimal
+    }
+
+    /// The model as the solver reported it.
+    pub fn model(&self) -> &'a Model {
+        self.model
+    }
+}
+
+impl Control {
+    /// A model read through this control ([`ModelView`]).
+    pub fn view<'a>(&'a self, model: &'a Model) -> ModelView<'a> {
+        ModelView { ctl: self, model }
     }
 }

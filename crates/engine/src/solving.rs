@@ -12,7 +12,10 @@ use aspire_solve::{Model, SolveSummary, Solver};
 
 impl Control {
     /// Makes the solver current with everything grounded so far.
-    fn sync_solver(&mut self) -> Result<&mut Solver, Error> {
+    pub(crate) fn sync_solver(&mut self) -> Result<&mut Solver, Error> {
+        if self.lent {
+            return Err(Error::Lent);
+        }
         let increment = std::mem::take(&mut self.increment);
         match &mut self.solver {
             Some(s) => {
@@ -56,7 +59,17 @@ impl Control {
         };
         let s = self.sync_solver()?;
         s.assign_external(a, value);
+        self.atom_kinds.assign(a, value);
         Ok(true)
+    }
+
+    /// Sets the truth value of an external atom given by number (an atom without a
+    /// name, from the backend) for later solve calls.
+    pub fn assign_external_atom(&mut self, atom: Atom, value: ExternalValue) -> Result<(), Error> {
+        let s = self.sync_solver()?;
+        s.assign_external(atom, value);
+        self.atom_kinds.assign(atom, value);
+        Ok(())
     }
 
     /// Releases an external atom for good (by symbol): it is a normal atom from now on,
