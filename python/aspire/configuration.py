@@ -1,0 +1,5 @@
+"""clingo's ``clingo.configuration`` names, from aspire."""
+
+from ._aspire import Configuration
+
+__all__ = ["Configuration"]
