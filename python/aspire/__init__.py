@@ -35,6 +35,15 @@ from ._aspire import (
 
 __version__ = "0.1.0"
 
+
+def clingo_main(*args, **kwargs):
+    """clingo's application framework is not supported: run the aspire command line."""
+    raise RuntimeError(
+        "clingo_main: aspire's Python module has no application framework "
+        "(run the aspire command line instead)"
+    )
+
+
 __all__ = [
     "Backend",
     "Configuration",
@@ -55,6 +64,7 @@ __all__ = [
     "SymbolicAtoms",
     "TruthValue",
     "Tuple_",
+    "clingo_main",
     "parse_term",
     "version",
 ]

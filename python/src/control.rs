@@ -430,13 +430,6 @@ impl Control {
         crate::stats::statistics(py, &self.lock())
     }
 
-    /// Whether the program is known to be conflicting (a solve call without
-    /// assumptions found no model and searched everything).
-    #[getter]
-    fn is_conflicting(&self) -> bool {
-        false
-    }
-
     /// Propagators are not supported.
     #[pyo3(signature = (*args))]
     fn register_propagator(&self, args: Bound<'_, PyTuple>) -> PyResult<()> {

@@ -446,3 +446,15 @@ def test_deeply_nested_symbols_cross_between_tables(clingo):
     assert text.startswith("d(3000,s(s(") and text.endswith("z" + ")" * 3001)
     assert clingo.parse_term(text) == d
     assert sorted([d, clingo.Function("d")]) == [clingo.Function("d"), d]
+
+
+@pytest.mark.aspire_only
+def test_unsupported_modules_say_so_when_imported():
+    import importlib
+    for name, what in [("ast", "AST"), ("propagator", "propagators"),
+                       ("theory_atoms", "theory atoms"), ("application", "application")]:
+        with pytest.raises(ImportError, match=what):
+            importlib.import_module("aspire." + name)
+    import aspire
+    with pytest.raises(RuntimeError, match="application framework"):
+        aspire.clingo_main(None)
