@@ -59,7 +59,7 @@ impl Control {
         self.loader.load_text(
             "<string>",
             text.to_string(),
-            crate::InputKind::Lp,
+            crate::loader::InputKind::Lp,
             None,
             &mut self.sources,
             self.symbols.strings_mut(),
@@ -141,7 +141,7 @@ impl Control {
         self.loader.load_text(
             "<backend>",
             text,
-            crate::InputKind::Lp,
+            crate::loader::InputKind::Lp,
             None,
             &mut self.sources,
             self.symbols.strings_mut(),

@@ -136,7 +136,7 @@ pub struct Control {
     pub(crate) lent: bool,
     /// The atoms known to be facts and the external atoms not yet released, for the
     /// symbolic atoms.
-    pub(crate) atom_kinds: crate::symbolic::AtomKinds,
+    pub(crate) atom_kinds: crate::atom_kinds::AtomKinds,
     /// The number of parts made for atoms that the backend declared by symbol.
     pub(crate) backend_parts: u32,
 }
@@ -181,7 +181,7 @@ impl Control {
             time_limit: None,
             kept: None,
             lent: false,
-            atom_kinds: crate::symbolic::AtomKinds::default(),
+            atom_kinds: crate::atom_kinds::AtomKinds::default(),
             backend_parts: 0,
         }
     }

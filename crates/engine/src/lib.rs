@@ -166,6 +166,7 @@
 //! stops a running search from another thread; [`Cumulative`] is the mode in which
 //! every solve call sees all steps so far.
 
+mod atom_kinds;
 pub mod backend;
 pub mod control;
 mod cumulative;

@@ -15,53 +15,7 @@
 //! does.
 
 use crate::control::Control;
-use aspire_program::{Atom, AtomLit, ExternalValue, GroundProgram, Symbol, SymbolRef};
-
-/// Facts and externals by atom (see the module documentation).
-#[derive(Clone, Debug, Default)]
-pub(crate) struct AtomKinds {
-    /// Bit `a` is set for each fact `a`.
-    facts: Vec<u64>,
-    /// Bit `a` is set for each external atom `a` not released.
-    externals: Vec<u64>,
-}
-
-fn set(bits: &mut Vec<u64>, a: Atom, on: bool) {
-    let i = a.get() as usize;
-    if bits.len() <= i / 64 {
-        if !on {
-            return;
-        }
-        bits.resize(i / 64 + 1, 0);
-    }
-    if on {
-        bits[i / 64] |= 1 << (i % 64);
-    } else {
-        bits[i / 64] &= !(1 << (i % 64));
-    }
-}
-
-fn get(bits: &[u64], a: Atom) -> bool {
-    let i = a.get() as usize;
-    bits.get(i / 64).is_some_and(|w| w >> (i % 64) & 1 == 1)
-}
-
-impl AtomKinds {
-    /// Records the facts and externals of a program taken in.
-    pub(crate) fn note(&mut self, delta: &GroundProgram) {
-        for r in delta.rules.iter().filter(|r| r.is_fact()) {
-            set(&mut self.facts, r.head[0], true);
-        }
-        for e in &delta.externals {
-            self.assign(e.atom, e.value);
-        }
-    }
-
-    /// Records a value given to an external atom (a release ends it being external).
-    pub(crate) fn assign(&mut self, a: Atom, value: ExternalValue) {
-        set(&mut self.externals, a, value != ExternalValue::Release);
-    }
-}
+use aspire_program::{Atom, AtomLit, Symbol, SymbolRef};
 
 /// One symbolic atom: an atom of the program with its name.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
@@ -121,8 +75,8 @@ impl<'a> SymbolicAtoms<'a> {
         SymbolicAtom {
             symbol,
             atom,
-            is_fact: get(&kinds.facts, atom),
-            is_external: get(&kinds.externals, atom),
+            is_fact: kinds.is_fact(atom),
+            is_external: kinds.is_external(atom),
         }
     }
 
@@ -201,11 +155,11 @@ impl Control {
 
     /// Whether `atom` is a fact of the program (see [`SymbolicAtoms`]).
     pub fn is_fact(&self, atom: Atom) -> bool {
-        get(&self.atom_kinds.facts, atom)
+        self.atom_kinds.is_fact(atom)
     }
 
     /// Whether `atom` is external (declared so and not released).
     pub fn is_external(&self, atom: Atom) -> bool {
-        get(&self.atom_kinds.externals, atom)
+        self.atom_kinds.is_external(atom)
     }
 }
