@@ -22,7 +22,9 @@
 //! component order or domain order; hash maps are only looked up.
 
 pub(crate) mod facts;
+mod infos;
 pub(crate) mod instances;
+mod lowering;
 pub(crate) mod part;
 
 pub use part::Part;
@@ -32,11 +34,11 @@ use crate::instantiate::domain::Domain;
 use crate::instantiate::exec::Cache;
 use crate::instantiate::fixpoint::{self, Component};
 use crate::ir::preds::Preds;
-use crate::ir::{self, Head, Lit, OriginId, PredId, Sig};
-use crate::rewrite::{self, consts::Consts, lower::Directives, lower::Lowerer};
+use crate::ir::{self, Head, OriginId, PredId, Sig};
+use crate::rewrite::lower::Directives;
 use crate::stats::{GroundStats, RuleStat};
 use crate::stop::{Stop, Stopped, Watch};
-use aspire_base::{Diagnostic, Diagnostics, HashMap, HashSet, IndexVec, Span, StrId};
+use aspire_base::{Diagnostics, HashSet, IndexVec, Span, StrId};
 use aspire_program::{GroundProgram, Symbol, SymbolTable};
 use aspire_syntax::ast;
 use std::time::Instant;
@@ -336,126 +338,69 @@ impl Grounder {
         self.emitter.start_call();
         let atoms_before = self.emitter.atom_count();
 
-        // 1. Rewrite and lower.
-        let defs: Vec<&ast::Const> = self
-            .stored
-            .iter()
-            .filter_map(|s| match &s.stmt.kind {
-                ast::StatementKind::Const(c) => Some(c),
-                _ => None,
-            })
-            .collect();
-        let consts = Consts::resolve(&defs, &self.overrides, symbols, diags);
-        let mut rules: Vec<ir::Rule> = Vec::new();
-        let mut directives = Directives::default();
-        let mut projections = rewrite::project::Projections::default();
-        // The part predicates of this call with their facts (`crate::grounder::instances`).
-        let mut instances: Vec<(PredId, Vec<Vec<Symbol>>)> = Vec::new();
-        {
-            let mut lw = Lowerer {
-                symbols,
-                preds: &mut self.preds,
-                next_id: &mut self.next_id,
-                projections: &mut projections,
-                diags,
-            };
-            for group in crate::grounder::instances::group(parts) {
-                let arity = group.args[0].len();
-                // Several instances: one lowering, the parameters ranging over a new
-                // internal predicate (`crate::grounder::instances`).
-                let many = group.args.len() > 1;
-                let part_pred = many.then(|| {
-                    self.part_calls += 1;
-                    let name = format!("#part_{}@{}", lw.symbols.str(group.name), self.part_calls);
-                    let sig = Sig {
-                        name: lw.symbols.strings_mut().intern(&name),
-                        arity: arity as u32,
-                        negated: false,
-                    };
-                    instances.push((lw.preds.intern(sig), group.args.clone()));
-                    sig.name
-                });
-                for s in &self.stored {
-                    if s.part != group.name || s.params.len() != arity {
-                        continue;
-                    }
-                    // What to lower: the statement once with its parameters as
-                    // variables, or once per instance with their values.
-                    let mut lowerings: Vec<(std::borrow::Cow<'_, ast::Statement>, _)> = Vec::new();
-                    if let Some(pred) = part_pred {
-                        let names: Vec<StrId> = s.params.iter().map(|p| p.name).collect();
-                        let one = if crate::grounder::instances::mentions(&s.stmt.kind, &names) {
-                            crate::grounder::instances::with_part_literal(&s.stmt, pred, &names)
-                        } else if matches!(s.stmt.kind, ast::StatementKind::CrRule(_)) {
-                            None
-                        } else {
-                            Some(s.stmt.clone())
-                        };
-                        if let Some(stmt) = one {
-                            let mut params = HashMap::default();
-                            for p in &s.params {
-                                let var = format!("#P{}", lw.symbols.str(p.name));
-                                let var = lw.symbols.strings_mut().intern(&var);
-                                let kind = ast::TermKind::Var(var);
-                                params.insert(p.name, ast::Term { span: p.span, kind });
-                            }
-                            lowerings.push((std::borrow::Cow::Owned(stmt), params));
-                        }
-                    }
-                    if lowerings.is_empty() {
-                        for args in &group.args {
-                            let mut params = HashMap::default();
-                            for (p, &v) in s.params.iter().zip(args) {
-                                let value = rewrite::consts::symbol_term(v, lw.symbols, p.span);
-                                params.insert(p.name, value);
-                            }
-                            lowerings.push((std::borrow::Cow::Borrowed(&s.stmt), params));
-                        }
-                    }
-                    for (stmt, params) in lowerings {
-                        rewrite::statement(
-                            &stmt,
-                            s.origin,
-                            &consts,
-                            &params,
-                            &mut self.cr_index,
-                            &mut lw,
-                            &mut rules,
-                            &mut directives,
-                        );
-                    }
-                }
-            }
-        }
-        for rule in &rules {
-            let bad = crate::analyze::safety::unsafe_vars(rule);
-            if bad.is_empty() {
-                continue;
-            }
-            let stmt = self
-                .stored
-                .iter()
-                .find(|s| s.origin == rule.origin)
-                .map(|s| aspire_syntax::print::display(&s.stmt, symbols.strings()).to_string())
-                .unwrap_or_default();
-            let mut d = Diagnostic::error(rule.span, format!("unsafe variables in:\n  {stmt}"));
-            for v in bad {
-                let (name, span) = rule.vars[v.raw() as usize];
-                d = d.with_note(Some(span), format!("'{}' is unsafe", symbols.str(name)));
-            }
-            diags.push(d);
-        }
+        // 1. Rewrite and lower; safety.
+        let lowering::Lowered {
+            mut rules,
+            directives,
+            instances,
+        } = self.lower(parts, symbols, diags);
+        self.report_unsafe(&rules, symbols, diags);
         if diags.error_count() > errors_before {
             return Err(GroundError::Errors(diags.error_count() - errors_before));
         }
         self.apply_directives(&directives);
+        let starts = self.seed_domains(parts, &instances);
+        // The predicates defined by some head (of this or an earlier call).
+        for r in &rules {
+            r.head.for_each_defined(&mut |a| {
+                self.heads.insert(a.pred);
+            });
+        }
+        if self.config.warn_atom_undefined {
+            self.report_undefined_atoms(&rules, symbols, diags);
+        }
+        if self.config.drop_unused {
+            let drop = crate::analyze::unused::droppable(
+                &rules,
+                &self.preds.sigs,
+                &self.show_sigs,
+                self.show_nothing,
+            );
+            let mut i = 0;
+            rules.retain(|_| {
+                i += 1;
+                !drop[i - 1]
+            });
+        }
+
+        // 2. and 3.
+        let undefined = self.instantiate(&rules, symbols, diags)?;
+        if self.config.warn_operation_undefined {
+            self.report_undefined_operations(&rules, undefined, symbols, diags);
+        }
+
+        // 4. Classical negation, outputs, tables.
+        self.finish(&starts, atoms_before, symbols);
+        let program = self.emitter.take_program();
+        self.stats.record(&program, start.elapsed());
+        self.cache.clear();
+        Ok(program)
+    }
+
+    /// Makes a domain for every new predicate and puts this call's facts in: the part
+    /// predicates' argument tuples and the plain facts of the parts without parameters.
+    /// Returns where each domain started (what is new in this call).
+    fn seed_domains(
+        &mut self,
+        parts: &[Part],
+        instances: &[(PredId, Vec<Vec<Symbol>>)],
+    ) -> IndexVec<PredId, u32> {
         while self.domains.len() < self.preds.len() {
             let sig = self.preds.sigs[self.domains.next_index()];
             self.domains.push(Domain::new(sig));
         }
         let starts: IndexVec<PredId, u32> = self.domains.iter().map(Domain::len).collect();
-        // The argument tuples of the instances grounded as one.
-        for (pred, tuples) in &instances {
+        for (pred, tuples) in instances {
             for args in tuples {
                 let d = &mut self.domains[*pred];
                 let (pos, _) = d.insert(args);
@@ -463,7 +408,6 @@ impl Grounder {
             }
             self.heads.insert(*pred);
         }
-        // The plain facts of the parts go straight into their domains.
         for part in parts {
             if !part.args.is_empty() {
                 continue;
@@ -479,33 +423,23 @@ impl Grounder {
                 self.heads.insert(pred);
             }
         }
+        starts
+    }
 
-        // The predicates defined by some head (of this or an earlier call).
-        for r in &rules {
-            r.head.for_each_defined(&mut |a| {
-                self.heads.insert(a.pred);
-            });
-        }
-        if self.config.warn_atom_undefined {
-            self.report_undefined_atoms(&rules, symbols, diags);
-        }
-
-        if self.config.drop_unused {
-            let drop = crate::analyze::unused::droppable(
-                &rules,
-                &self.preds.sigs,
-                &self.show_sigs,
-                self.show_nothing,
-            );
-            let mut i = 0;
-            rules.retain(|_| {
-                i += 1;
-                !drop[i - 1]
-            });
-        }
-
-        // 2. Components in topological order, then 3. the statements without heads.
-        let (components, mut headless) = crate::analyze::order::components(&rules, symbols);
+    /// Steps 2 and 3: the components of `rules` in topological order, each to its
+    /// fixpoint, then the statements without heads over the complete domains. Returns
+    /// the spans of the undefined operations met, in the order met.
+    ///
+    /// # Errors
+    /// When the call was stopped (the partial program is dropped) or an error was
+    /// reported.
+    fn instantiate(
+        &mut self,
+        rules: &[ir::Rule],
+        symbols: &mut SymbolTable,
+        diags: &mut Diagnostics,
+    ) -> Result<Vec<Span>, GroundError> {
+        let (components, mut headless) = crate::analyze::order::components(rules, symbols);
         // gringo emits the `#heuristic` statements in the reverse of their program order
         // (the instances of one statement in order), and clasp's domain heuristic breaks
         // a tie of equal priorities by that order: the same order gives the same ties.
@@ -535,7 +469,7 @@ impl Grounder {
                 open[p.raw() as usize] = true;
             }
             let before = open.len();
-            fixpoint::component(&mut ctx, comp, &rules, &mut open);
+            fixpoint::component(&mut ctx, comp, rules, &mut open);
             // Close the component's predicates and the pseudo-predicates it created.
             for &p in &comp.preds {
                 open[p.raw() as usize] = false;
@@ -554,7 +488,7 @@ impl Grounder {
             closed: Vec::new(),
         };
         if watch.stopped().is_none() {
-            fixpoint::component(&mut ctx, &last, &rules, &mut open);
+            fixpoint::component(&mut ctx, &last, rules, &mut open);
         }
         let fixpoint::Ctx {
             undefined_order,
@@ -562,64 +496,20 @@ impl Grounder {
             diags: mut inner,
             ..
         } = ctx;
+        let errors = inner.error_count();
         diags.append(&mut inner);
         if let Some(why) = watch.stopped() {
             self.emitter.take_program();
             self.cache.clear();
             return Err(GroundError::Stopped(why));
         }
-        if diags.error_count() > errors_before {
-            return Err(GroundError::Errors(diags.error_count() - errors_before));
+        if errors > 0 {
+            return Err(GroundError::Errors(errors));
         }
         for (origin, n) in instances.into_iter().enumerate() {
             self.stats.per_rule[origin].instances += n;
         }
-        if self.config.warn_operation_undefined {
-            let mut spans = undefined_order;
-            spans.sort();
-            for span in spans {
-                let text = self.undefined_text(&rules, span, symbols);
-                diags.push(Diagnostic::info(
-                    span,
-                    format!("operation undefined:\n  {text}"),
-                ));
-            }
-        }
-
-        // 4. Classical negation, outputs, tables.
-        self.finish(&starts, atoms_before, symbols);
-        let program = self.emitter.take_program();
-        self.stats.record(&program, start.elapsed());
-        self.cache.clear();
-        Ok(program)
-    }
-
-    /// The text of the operation at `span` (for `info: operation undefined`).
-    fn undefined_text(&self, rules: &[ir::Rule], span: Span, symbols: &SymbolTable) -> String {
-        for r in rules {
-            let mut found = None;
-            r.for_each_term(&mut |t| {
-                t.for_each_subterm(&mut |s| {
-                    if let ir::Term::Unary(_, _, sp) | ir::Term::Binary(_, _, _, sp) = s
-                        && *sp == span
-                        && found.is_none()
-                    {
-                        found = Some(s);
-                    }
-                })
-            });
-            if let Some(t) = found {
-                let printer = crate::ir::display::Printer {
-                    symbols,
-                    preds: &self.preds,
-                    vars: &r.vars,
-                };
-                let mut out = String::new();
-                printer.term(t, &mut out);
-                return out;
-            }
-        }
-        String::new()
+        Ok(undefined_order)
     }
 
     fn apply_directives(&mut self, d: &Directives) {
@@ -637,49 +527,6 @@ impl Grounder {
         }
         for s in &d.defined {
             self.defined.insert(*s);
-        }
-    }
-
-    fn report_undefined_atoms(
-        &self,
-        rules: &[ir::Rule],
-        symbols: &SymbolTable,
-        diags: &mut Diagnostics,
-    ) {
-        for r in rules {
-            let printer = crate::ir::display::Printer {
-                symbols,
-                preds: &self.preds,
-                vars: &r.vars,
-            };
-            let mut report = |l: &Lit| {
-                if let Lit::Atom { atom, span, .. } = l {
-                    let sig = self.preds.sigs[atom.pred];
-                    if !self.heads.contains(&atom.pred) && !self.defined.contains(&sig) {
-                        let mut text = String::new();
-                        printer.atom(atom, &mut text);
-                        diags.push(Diagnostic::info(
-                            *span,
-                            format!("atom does not occur in any rule head:\n  {text}"),
-                        ));
-                    }
-                }
-            };
-            ir::walk_lits(&r.body, &mut report);
-            if let Head::Disjunction(es) = &r.head {
-                for e in es {
-                    ir::walk_lits(&e.cond, &mut report);
-                    for (sign, a) in &e.lits {
-                        if *sign != ast::Sign::Pos {
-                            report(&Lit::Atom {
-                                sign: *sign,
-                                atom: a.clone(),
-                                span: r.span,
-                            });
-                        }
-                    }
-                }
-            }
         }
     }
 }
