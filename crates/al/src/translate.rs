@@ -179,6 +179,8 @@ impl Translator<'_> {
                 let vars = an.variables(&all, law.span)?;
                 let mut binding: Vec<&Elem> = vec![&a];
                 binding.extend(conds.iter());
+                an.warn_head_only(&h, &binding, &vars);
+                an.warn_bare_conditions(&conds, &vars);
                 let atoms = an.sort_atoms(&vars, &binding);
                 Plan::Causal {
                     a,
@@ -196,6 +198,8 @@ impl Translator<'_> {
                 let mut all: Vec<&Elem> = vec![&h];
                 all.extend(conds.iter());
                 let vars = an.variables(&all, law.span)?;
+                an.warn_head_only(&h, &conds.iter().collect::<Vec<_>>(), &vars);
+                an.warn_bare_conditions(&conds, &vars);
                 let binding: Vec<&Elem> = conds.iter().filter(|c| !c.naf).collect();
                 let atoms = an.sort_atoms(&vars, &binding);
                 // The defeated-default rule binds the head's variables through `h(-l, I)`.
@@ -225,6 +229,7 @@ impl Translator<'_> {
                 let mut all: Vec<&Elem> = acts.iter().collect();
                 all.extend(conds.iter());
                 let vars = an.variables(&all, law.span)?;
+                an.warn_bare_conditions(&conds, &vars);
                 let atoms = (0..acts.len())
                     .map(|i| {
                         let mut binding: Vec<&Elem> = acts

@@ -340,3 +340,47 @@ fn no_panic_on_random_laws() {
     }
     let _ = common::solve(&all, &["--mode=gringo", "-Wnone"]);
 }
+
+#[test]
+fn a_variable_only_in_the_head_is_warned_about() {
+    insta::assert_snapshot!(render(&[
+        "exogenous exo_block(room, room). inertial blocked(room, room). exo_block(X, Y) causes blocked(X, Z).",
+        "inertial blocked(room, room). blocked(X, Y) if loc(rob1, X).",
+        "static free(room). free(X).",
+    ]));
+}
+
+#[test]
+fn a_bare_variable_condition_is_warned_about() {
+    insta::assert_snapshot!(render(&[
+        "impossible move(R, L) if X.",
+        "move(R, L) causes loc(R, L) if -X.",
+        "busy(R) if loc(R, kitchen), F.",
+    ]));
+}
+
+/// The patterns the warnings leave alone: a default's complement names the head's
+/// variables, a comparison names a variable, a bare variable with a sort of its own is
+/// a condition on those fluents (the Theory of Intentions' `-active_goal(G) if G.`).
+#[test]
+fn the_robot_and_the_library_have_no_warnings() {
+    let mut sources = aspire_base::SourceMap::new();
+    let files = [
+        sources.add("domain/robot.al", aspire_al::ROBOT_AL),
+        aspire_al::add_ti(&mut sources),
+        sources.add("goal.al", "my_goal if loc(book1, kitchen)."),
+        sources.add(
+            "more.al",
+            "static free(room). free(X) if #room(X).\nloc(O, kitchen) if #book(O), not -loc(O, kitchen).\n",
+        ),
+    ];
+    let mut strings = aspire_base::Strings::new();
+    let t = aspire_al::compile_with(
+        &sources,
+        &files,
+        &mut strings,
+        &aspire_al::Options { horizon: None },
+    )
+    .unwrap_or_else(|d| panic!("{}", d.render(&sources)));
+    assert!(t.warnings.is_empty(), "{}", t.warnings.render(&sources));
+}

@@ -3,7 +3,7 @@
 //! See the module docs of `crate::check` for the reading of a law (a variable ranges over
 //! the intersection of the sorts of its positions) and for when a sort atom is needed.
 
-use super::{Analyser, Elem, Failed, VarSorts};
+use super::{Analyser, Atomic, Elem, Failed, VarSorts};
 use crate::sorts::{EXTENSION_CAP, SortId, SortOrigin};
 use aspire_base::{HashSet, Span, StrId};
 
@@ -130,5 +130,87 @@ impl Analyser<'_> {
             }
         }
         out
+    }
+}
+
+impl Analyser<'_> {
+    /// Warns about each variable of a law's head that neither its action nor any of its
+    /// conditions names: the law then holds for every value of the variable's sort,
+    /// whatever the rest of the law says (`exo_block(X, Y) causes blocked(X, Z).` blocks
+    /// every road out of `X`). The complement in a default's `not -l` names the head's
+    /// variables on purpose and counts as a condition.
+    pub fn warn_head_only(&mut self, head: &Elem, body: &[&Elem], vars: &[VarSorts]) {
+        let mut warned: Vec<StrId> = Vec::new();
+        for o in &head.occs {
+            let named = body.iter().any(|e| e.occs.iter().any(|b| b.var == o.var));
+            if named || warned.contains(&o.var) {
+                continue;
+            }
+            warned.push(o.var);
+            let var = self.name(o.var).to_string();
+            let sorts = self.sorts_of(o.var, vars);
+            let guard = match sorts.first() {
+                Some(s) => {
+                    format!(", or write `#{s}({var})` among the conditions if that is meant")
+                }
+                None => String::new(),
+            };
+            let message = format!(
+                "variable `{var}` is only in the head: the law holds for every `{var}` in {} (name `{var}` in a condition{guard})",
+                describe_sorts(&sorts)
+            );
+            self.diags.warning(o.span, message);
+        }
+    }
+
+    /// Warns about a condition that is a bare variable (`… if X.`) ranging over every
+    /// fluent: it holds as soon as any fluent holds, which is never what a law means. A
+    /// variable with a narrower sort (`var G : possible_goal.`, as the Theory of
+    /// Intentions writes `-active_goal(G) if G.`) is a condition on those fluents only
+    /// and is not warned about.
+    pub fn warn_bare_conditions(&mut self, conds: &[Elem], vars: &[VarSorts]) {
+        let fluent = self.domain.builtins.fluent;
+        for c in conds {
+            let Atomic::Holds { term, .. } = &c.atomic else {
+                continue;
+            };
+            let aspire_syntax::ast::TermKind::Var(v) = term.kind else {
+                continue;
+            };
+            let every = vars
+                .iter()
+                .find(|s| s.var == v)
+                .is_some_and(|s| s.sorts == [fluent]);
+            if every {
+                let var = self.name(v).to_string();
+                let message = format!(
+                    "the condition `{var}` is a bare variable: it ranges over every fluent, so the condition holds as soon as any fluent does (name the fluent, or give `{var}` a sort with `var {var} : …`)"
+                );
+                self.diags.warning(c.span, message);
+            }
+        }
+    }
+
+    /// The names of the minimal sorts of `var`.
+    fn sorts_of(&self, var: StrId, vars: &[VarSorts]) -> Vec<String> {
+        vars.iter()
+            .find(|v| v.var == var)
+            .map(|v| {
+                v.sorts
+                    .iter()
+                    .map(|&s| self.sort_name(s).to_string())
+                    .collect()
+            })
+            .unwrap_or_default()
+    }
+}
+
+/// "sort `town`", or "the sorts `a`, `b` at once".
+fn describe_sorts(sorts: &[String]) -> String {
+    let quoted: Vec<String> = sorts.iter().map(|s| format!("`{s}`")).collect();
+    match quoted.len() {
+        0 => "its sort".to_string(),
+        1 => format!("sort {}", quoted[0]),
+        _ => format!("the sorts {} at once", quoted.join(", ")),
     }
 }
