@@ -9,6 +9,8 @@
 //!
 //! Exogenous events of the scenario happen in the world concurrently with the agent's
 //! step-k action and are never recorded in the history: the agent must explain them.
+//! An event whose executability conditions fail in the world's state does not happen;
+//! the trace lists it apart ([`TraceStep::impossible_events`]).
 //! When their effects clash with the agent's action, they win and the agent's action
 //! fails ([`World::step`]). An error after the loop started stops the run with the
 //! trace of the steps before ([`Error::Stopped`]).
@@ -27,7 +29,7 @@ use crate::one_shot::OneShot;
 use crate::reasoner::{Config, Reasoner};
 use crate::scenario::Scenario;
 use crate::trace::{Actor, Outcome, Trace, TraceStep};
-use crate::world::World;
+use crate::world::{Transition, World};
 use aspire_program::{Symbol, SymbolRef};
 
 /// Runs a scenario whose knowledge is compiled, with the default reasoner.
@@ -72,13 +74,30 @@ pub fn run_with(
         &mut at,
     );
     let final_state: Vec<String> = world.state().iter().cloned().collect();
-    let goal_reached = goal.iter().all(|(f, v)| world.state().contains(f) == *v);
+    // A goal on a defined fluent is evaluated on the final state.
+    let defined = if goal
+        .iter()
+        .any(|(f, _)| knowledge.defined_fluents.contains(f))
+    {
+        world.defined_now()
+    } else {
+        Ok(Default::default())
+    };
+    let (goal_reached, played) = match defined {
+        Ok(defined) => (
+            goal.iter()
+                .all(|(f, v)| (world.state().contains(f) || defined.contains(f)) == *v),
+            played,
+        ),
+        Err(e) => (false, played.and(Err(e))),
+    };
     let trace = |steps, outcome| Trace {
         name: scenario.name.clone(),
         steps,
         outcome,
         final_state,
         goal_reached,
+        warnings: Vec::new(),
     };
     match played {
         Ok(outcome) => Ok(trace(steps, outcome)),
@@ -129,7 +148,7 @@ fn play(
     let events = events_at(0, history)?;
     let mut actions = vec![history.text(select)];
     actions.extend(events.iter().cloned());
-    world.step(&actions)?;
+    let (events, impossible_events) = split_events(events, &world.step(&actions)?);
     steps.push(TraceStep {
         step: 0,
         actor: Actor::Controller,
@@ -140,6 +159,7 @@ fn play(
         beliefs: Vec::new(),
         plan: Vec::new(),
         events,
+        impossible_events,
         note: None,
         stats: None,
     });
@@ -158,7 +178,7 @@ fn play(
             history.happened(a, true, k);
             let mut actions = vec![history.text(a)];
             actions.extend(events.iter().cloned());
-            world.step(&actions)?;
+            let (events, impossible_events) = split_events(events, &world.step(&actions)?);
             steps.push(TraceStep {
                 step: k,
                 actor: Actor::Controller,
@@ -169,12 +189,14 @@ fn play(
                 beliefs: Vec::new(),
                 plan: Vec::new(),
                 events,
+                impossible_events,
                 note: None,
                 stats: None,
             });
             continue;
         }
         let d = reasoner.decide(knowledge, history, k, scenario.max_len)?;
+        history.explanation = d.diagnosis.clone();
         let (action, note) = match d.intended {
             Some(a) => (a, None),
             None => (
@@ -197,6 +219,7 @@ fn play(
             beliefs: texts(&d.beliefs),
             plan: texts(&d.plan),
             events: Vec::new(),
+            impossible_events: Vec::new(),
             note,
             stats: Some(d.stats.clone()),
         };
@@ -211,7 +234,7 @@ fn play(
         actions.extend(events.iter().cloned());
         let t = world.step(&actions)?;
         step.happened = t.happened[0];
-        step.events = events;
+        (step.events, step.impossible_events) = split_events(events, &t);
         history.happened(action, step.happened, k);
         if let Some(name) = started_activity(history, action) {
             history.activities.push(Activity {
@@ -223,6 +246,19 @@ fn play(
         steps.push(step);
     }
     Ok(outcome)
+}
+
+/// The events of a step (the transition's actions after the first, the agent's or the
+/// controller's) that happened, and those that did not.
+fn split_events(events: Vec<String>, t: &Transition) -> (Vec<String>, Vec<String>) {
+    let (done, not): (Vec<_>, Vec<_>) = events
+        .into_iter()
+        .zip(t.happened.iter().skip(1))
+        .partition(|(_, h)| **h);
+    (
+        done.into_iter().map(|(e, _)| e).collect(),
+        not.into_iter().map(|(e, _)| e).collect(),
+    )
 }
 
 /// The reasoner `config` asks for: incremental when it says so and the mind splits into

@@ -91,7 +91,7 @@ impl Corridor {
         DomainRef::Inline {
             name: format!("corridor-r{}-b{}.al", self.rooms, self.books),
             al: self.domain_al(),
-            sensors: crate::domain::ROBOT_SENSORS_LP.to_string(),
+            sensors: crate::sensors::ROBOT_SENSORS_LP.to_string(),
         }
     }
 }

@@ -11,15 +11,19 @@
 //! Both are ASTs whose names live in their own [`SymbolTable`] templates; every reasoning
 //! call starts from a clone of its template (cheap) so the ASTs stay valid.
 //!
-//! The sensor model is a small ASP program defining `senses(F,I)` over the true state
-//! (see `domain/robot.sensors.lp`). A domain given as a file `rooms.al` uses
-//! `rooms.sensors.lp` beside it when that exists; otherwise the robot senses every
-//! physical inertial fluent (a fully observable world). The files are read by the
-//! caller's [`ReadFile`]: the agent does no IO of its own.
+//! The sensor model (what the robot observes, [`crate::sensors`]) is part of the world.
+//! The files are read by the caller's [`ReadFile`]: the agent does no IO of its own.
+//!
+//! Compiling checks, before anything runs: the scenario against the physical domain's
+//! signature and the user's declarations against the names of the Theory of Intentions
+//! ([`crate::signature`]), and the sensor model against the domain. The warnings of the
+//! domain's translation (laws without ground instances, variables only in a head) and of
+//! these checks come with the knowledge ([`Knowledge::warnings`]).
 
 use crate::error::Error;
 use crate::scenario::{DomainRef, Item, Scenario};
-use aspire_base::{Diagnostic, Diagnostics, SourceMap};
+use crate::{sensors, signature};
+use aspire_base::{Diagnostics, SourceMap};
 use aspire_program::{Symbol, SymbolTable};
 use aspire_syntax::ast::Program;
 use std::collections::BTreeSet;
@@ -39,12 +43,6 @@ pub fn no_files(path: &Path) -> std::io::Result<Vec<u8>> {
     ))
 }
 
-/// The built-in sensor model of the robot domain.
-pub const ROBOT_SENSORS_LP: &str = include_str!("../../../domain/robot.sensors.lp");
-
-/// The sensor model of a fully observable domain.
-const FULL_SENSORS_LP: &str = "senses(F,I) :- physical_inertial_fluent(F), step(I).\n";
-
 /// The compiled knowledge of one scenario.
 #[derive(Clone, Debug)]
 pub struct Knowledge {
@@ -60,12 +58,16 @@ pub struct Knowledge {
     pub world_symbols: SymbolTable,
     /// Every physical inertial fluent of the domain, printed (`loc(rob1,office)`).
     pub fluents: BTreeSet<String>,
+    /// Every physical defined fluent of the domain, printed.
+    pub defined_fluents: BTreeSet<String>,
     /// Every physical agent action.
     pub agent_actions: BTreeSet<String>,
     /// Every physical exogenous action.
     pub exogenous_actions: BTreeSet<String>,
     /// Every mental exogenous action (`select(my_goal)`, `abandon(my_goal)`).
     pub mental_exogenous_actions: BTreeSet<String>,
+    /// The warnings of the compilation and its checks.
+    pub warnings: Diagnostics,
 }
 
 /// Loads and compiles the knowledge of `scenario`; `sources` holds the scenario file and
@@ -77,37 +79,17 @@ pub fn compile(
     read: ReadFile<'_>,
 ) -> Result<Knowledge, Diagnostics> {
     let mut diags = Diagnostics::new();
-    let (domain_file, sensors) = match &scenario.domain {
-        DomainRef::Robot => (
-            sources.add("domain/robot.al", aspire_al::ROBOT_AL),
-            ROBOT_SENSORS_LP.to_string(),
-        ),
-        DomainRef::Inline { name, al, sensors } => {
-            (sources.add(name.clone(), al.clone()), sensors.clone())
-        }
+    let domain_file = match &scenario.domain {
+        DomainRef::Robot => sources.add("domain/robot.al", aspire_al::ROBOT_AL),
+        DomainRef::Inline { name, al, .. } => sources.add(name.clone(), al.clone()),
         DomainRef::File(path) => match read(path) {
-            Ok(bytes) => {
-                let f = match sources.add_bytes(path.display().to_string(), bytes) {
-                    Ok(f) => f,
-                    Err(d) => {
-                        diags.push(d);
-                        return Err(diags);
-                    }
-                };
-                // Without a sensor file next to the domain, the agent sees every fluent.
-                let sensors_path = path.with_extension("sensors.lp");
-                let sensors = match read(&sensors_path) {
-                    Ok(bytes) => match aspire_base::decode_utf8(bytes) {
-                        Ok(text) => text,
-                        Err(bad) => {
-                            diags.push(bad.report(sources, sensors_path.display().to_string()));
-                            return Err(diags);
-                        }
-                    },
-                    Err(_) => FULL_SENSORS_LP.to_string(),
-                };
-                (f, sensors)
-            }
+            Ok(bytes) => match sources.add_bytes(path.display().to_string(), bytes) {
+                Ok(f) => f,
+                Err(d) => {
+                    diags.push(d);
+                    return Err(diags);
+                }
+            },
             Err(e) => {
                 diags.error(
                     scenario.domain_span,
@@ -116,6 +98,9 @@ pub fn compile(
                 return Err(diags);
             }
         },
+    };
+    let Some(sensors_file) = sensors::load(scenario, sources, read, &mut diags) else {
+        return Err(diags);
     };
     let options = aspire_al::Options { horizon: None };
 
@@ -128,14 +113,27 @@ pub fn compile(
         world_symbols.strings_mut(),
         &options,
     ) {
-        Ok(t) => (t.program, t.domain),
-        Err(d) => return Err(d),
+        Ok(mut t) => {
+            diags.append(&mut t.warnings);
+            (t.program, t.domain)
+        }
+        Err(mut d) => {
+            diags.append(&mut d);
+            return Err(diags);
+        }
     };
-    let sensors_file = sources.add("sensors.lp", sensors);
-    let s = aspire_syntax::parse(sources, sensors_file, world_symbols.strings_mut());
-    if s.diagnostics.has_errors() {
-        return Err(s.diagnostics);
+    let mut s = aspire_syntax::parse(sources, sensors_file, world_symbols.strings_mut());
+    diags.append(&mut s.diagnostics);
+    if diags.has_errors() {
+        return Err(diags);
     }
+    sensors::check(
+        &s.program,
+        sensors_file,
+        &physical,
+        world_symbols.strings(),
+        &mut diags,
+    );
     world.statements.extend(s.program.statements);
     let texts = |domain: &aspire_al::Domain,
                  strings: &aspire_base::Strings,
@@ -147,18 +145,21 @@ pub fn compile(
             .map(|v| v.iter().map(|x| x.to_text(strings)).collect())
             .unwrap_or_default()
     };
-    let fluents = texts(
-        &physical,
-        world_symbols.strings(),
-        "physical_inertial_fluent",
-    );
-    let agent_actions = texts(&physical, world_symbols.strings(), "physical_agent_action");
-    let exogenous_actions = texts(
-        &physical,
-        world_symbols.strings(),
-        "physical_exogenous_action",
-    );
-    check_physical(scenario, &fluents, &exogenous_actions, &mut diags);
+    let strings = world_symbols.strings();
+    let fluents = texts(&physical, strings, "physical_inertial_fluent");
+    let defined_fluents = texts(&physical, strings, "physical_defined_fluent");
+    let agent_actions = texts(&physical, strings, "physical_agent_action");
+    let exogenous_actions = texts(&physical, strings, "physical_exogenous_action");
+    let names = signature::Names {
+        inertial: &fluents,
+        defined: &defined_fluents,
+        exogenous: &exogenous_actions,
+        agent: &agent_actions,
+    };
+    signature::check_scenario(scenario, &names, &mut diags);
+    let ti_file = aspire_al::add_ti(sources);
+    let aia_file = sources.add("domain/aia.lp", aspire_al::AIA_LP);
+    signature::reserved(sources, domain_file, ti_file, aia_file, &mut diags);
     if diags.has_errors() {
         return Err(diags);
     }
@@ -168,7 +169,6 @@ pub fn compile(
         format!("{} (goal)", sources.file(scenario.file).name),
         goal_al(&scenario.goal),
     );
-    let ti_file = aspire_al::add_ti(sources);
     let mut mind_symbols = SymbolTable::new();
     let (mut mind, domain) = match aspire_al::compile_with(
         sources,
@@ -177,12 +177,16 @@ pub fn compile(
         &options,
     ) {
         Ok(t) => (t.program, t.domain),
-        Err(d) => return Err(d),
+        Err(mut d) => {
+            diags.append(&mut d);
+            return Err(diags);
+        }
     };
-    let aia_file = sources.add("domain/aia.lp", aspire_al::AIA_LP);
     let aia = aspire_syntax::parse(sources, aia_file, mind_symbols.strings_mut());
     if aia.diagnostics.has_errors() {
-        return Err(aia.diagnostics);
+        let mut d = aia.diagnostics;
+        diags.append(&mut d);
+        return Err(diags);
     }
     let aia_start = mind.statements.len();
     mind.statements.extend(aia.program.statements);
@@ -190,7 +194,7 @@ pub fn compile(
         texts(&domain, mind_symbols.strings(), "mental_exogenous_action");
     let mut symbols = SymbolTable::new();
     for r in &scenario.requests {
-        check_action(
+        signature::check_action(
             &r.action,
             &mental_exogenous_actions,
             "controller action",
@@ -208,9 +212,11 @@ pub fn compile(
         world,
         world_symbols,
         fluents,
+        defined_fluents,
         agent_actions,
         exogenous_actions,
         mental_exogenous_actions,
+        warnings: diags,
     })
 }
 
@@ -239,75 +245,4 @@ pub fn action(item: &Item, symbols: &mut SymbolTable) -> Result<Symbol, Error> {
         text: item.text.clone(),
         message: e.to_string(),
     })
-}
-
-/// Checks the world facts, observations, reports and events of a scenario against the
-/// physical domain's fluents and exogenous actions.
-fn check_physical(
-    s: &Scenario,
-    fluents: &BTreeSet<String>,
-    exogenous: &BTreeSet<String>,
-    diags: &mut Diagnostics,
-) {
-    let mut symbols = SymbolTable::new();
-    let mut fluent = |item: &Item, allow_negation: bool, what: &str, diags: &mut Diagnostics| {
-        match fluent_literal(item, &mut symbols) {
-            Ok((f, positive)) => {
-                let f = symbols.to_string(f);
-                if !positive && !allow_negation {
-                    diags.push(Diagnostic::error(
-                        item.span,
-                        format!("{what} must be a fluent, not a negated one"),
-                    ));
-                } else if !fluents.contains(&f) {
-                    diags.push(Diagnostic::error(
-                        item.span,
-                        format!(
-                            "unknown fluent '{f}': not a physical inertial fluent of the domain"
-                        ),
-                    ));
-                }
-            }
-            Err(e) => diags.push(Diagnostic::error(item.span, e.to_string())),
-        }
-    };
-    for i in &s.holds {
-        fluent(i, false, "a world fact", diags);
-    }
-    for i in &s.goal {
-        fluent(i, true, "a goal", diags);
-    }
-    for i in &s.told {
-        fluent(i, true, "an observation", diags);
-    }
-    for r in &s.reports {
-        fluent(&r.fluent, false, "a reported fluent", diags);
-    }
-    let mut symbols = SymbolTable::new();
-    for e in &s.events {
-        check_action(
-            &e.action,
-            exogenous,
-            "exogenous action",
-            &mut symbols,
-            diags,
-        );
-    }
-}
-
-fn check_action(
-    item: &Item,
-    set: &BTreeSet<String>,
-    what: &str,
-    symbols: &mut SymbolTable,
-    diags: &mut Diagnostics,
-) {
-    match action(item, symbols).map(|a| symbols.to_string(a)) {
-        Ok(a) if set.contains(&a) => {}
-        Ok(a) => diags.push(Diagnostic::error(
-            item.span,
-            format!("unknown {what} '{a}'"),
-        )),
-        Err(e) => diags.push(Diagnostic::error(item.span, e.to_string())),
-    }
 }

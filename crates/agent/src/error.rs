@@ -93,6 +93,8 @@ pub enum WorldFailure {
     InitialState,
     /// The current state has no answer set (sensing or checking executability).
     State,
+    /// The sensor model senses a term that is not a physical inertial fluent.
+    SensedNonFluent(String),
     /// The physical actions of a step lead to no next state, even without the agent's
     /// (the exogenous actions among themselves contradict the domain).
     NoNextState {
@@ -143,6 +145,12 @@ impl fmt::Display for Error {
                     "the world's initial state violates the domain's state constraints"
                 }
                 WorldFailure::State => "the world's state is inconsistent",
+                WorldFailure::SensedNonFluent(t) => {
+                    return write!(
+                        f,
+                        "the sensor model senses `{t}`, which is not a physical inertial fluent of the domain"
+                    );
+                }
                 WorldFailure::NoNextState { agent, exogenous } => {
                     write!(
                         f,

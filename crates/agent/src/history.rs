@@ -75,6 +75,10 @@ pub struct History {
     pub attempts: Vec<Attempt>,
     /// The activities started so far.
     pub activities: Vec<Activity>,
+    /// The explanation the agent holds: the diagnosis of its last reasoning step (the
+    /// unobserved exogenous actions it assumed, with their steps), which the reasoners
+    /// keep while it stays optimal (`crate::reasoner`). Not a fact of the history.
+    pub explanation: Vec<(Symbol, u32)>,
 }
 
 /// How much of a history was recorded: the lengths of its lists.

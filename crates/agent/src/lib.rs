@@ -5,7 +5,10 @@
 //!
 //! - [`scenario`]: the scenario file (world, goal, scripted events, reports, requests);
 //! - [`domain`]: the compiled knowledge — the mind (AL domain + TI + goal + AIA rules)
-//!   and the world (the physical domain + the sensor model);
+//!   and the world (the physical domain + the sensor model, [`sensors`]), the scenario
+//!   checked against their signatures ([`signature`]);
+//! - [`initial`]: the checks of step 0 (the initial state against the state
+//!   constraints, functional fluents without a value, fluents the agent does not know);
 //! - [`control_loop`]: observe, interpret, intend, attempt, record, until `finish`,
 //!   with
 //!   - [`world`]: the world simulator, its transitions computed by the engine;
@@ -22,7 +25,8 @@
 //!
 //! The agent does no IO: a scenario comes as text, and the files it names (a domain
 //! file and its sensor model, relative to the scenario's directory) are read by the
-//! caller's [`ReadFile`]. Errors are [`Error`]s.
+//! caller's [`ReadFile`]. Errors are [`Error`]s; warnings about the scenario and its
+//! domain come with the trace ([`Trace::warnings`]).
 //!
 //! # Example
 //! ```
@@ -40,9 +44,12 @@ pub mod domain;
 mod error;
 pub mod history;
 pub mod incremental;
+pub mod initial;
 pub mod one_shot;
 pub mod reasoner;
 pub mod scenario;
+pub mod sensors;
+pub mod signature;
 pub mod terms;
 pub mod trace;
 pub mod world;
@@ -50,7 +57,7 @@ pub mod world;
 pub use domain::{ReadFile, no_files};
 pub use error::{Error, WorldFailure};
 pub use reasoner::Config;
-pub use trace::{Actor, Outcome, StepStats, Trace, TraceStep};
+pub use trace::{Actor, Outcome, StepStats, Trace, TraceStep, Warning};
 
 use aspire_base::{Diagnostics, SourceMap};
 use std::path::Path;
@@ -153,9 +160,35 @@ fn run(
     if let Some(d) = domain {
         scenario.domain = d;
     }
-    let knowledge = match domain::compile(&scenario, &mut sources, read) {
+    let mut knowledge = match domain::compile(&scenario, &mut sources, read) {
         Ok(k) => k,
         Err(d) => return Err(Error::Input(Box::new((sources, d)))),
     };
-    control_loop::run_with(&scenario, &knowledge, config)
+    let mut diags = std::mem::take(&mut knowledge.warnings);
+    initial::check(&scenario, &knowledge, &mut diags)?;
+    if diags.has_errors() {
+        return Err(Error::Input(Box::new((sources, diags))));
+    }
+    let warnings: Vec<Warning> = diags
+        .iter()
+        .map(|d| Warning {
+            text: d.render(&sources),
+            line: d.render_plain(&sources).trim_end().to_string(),
+        })
+        .collect();
+    match control_loop::run_with(&scenario, &knowledge, config) {
+        Ok(mut t) => {
+            t.warnings = warnings;
+            Ok(t)
+        }
+        Err(Error::Stopped {
+            step,
+            mut trace,
+            error,
+        }) => {
+            trace.warnings = warnings;
+            Err(Error::Stopped { step, trace, error })
+        }
+        Err(e) => Err(e),
+    }
 }

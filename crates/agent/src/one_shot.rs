@@ -12,7 +12,7 @@
 use crate::domain::Knowledge;
 use crate::error::Error;
 use crate::history::History;
-use crate::reasoner::{Decision, Reasoner, read};
+use crate::reasoner::{self, Decision, Reasoner, read};
 use crate::terms::{fact, int};
 use crate::trace::StepStats;
 use aspire_engine::{Control, Options, Symbol};
@@ -81,18 +81,14 @@ pub fn decide(
     }
     let ground = t0.elapsed();
     let t1 = Instant::now();
-    let mut best: Option<(Vec<Symbol>, Vec<i64>)> = None;
-    ctl.solve(&[], &mut |c, m| {
-        // Facts have no atom numbers: the output table (everything is shown unless the
-        // program says otherwise, and aia.lp shows what the agent reads) has them all.
-        best = Some((c.shown(m), m.costs.clone()));
-        true
-    })
-    .map_err(|error| Error::Reasoning {
-        step: k,
-        error,
-        diagnostics: None,
+    let held = reasoner::held_symbols(history, ctl.symbols_mut());
+    let held = reasoner::held_atoms(&held, |s| ctl.atom_of(s));
+    let best = reasoner::solve_keeping(held.as_deref(), k, |assumptions, on_model| {
+        ctl.solve(assumptions, &mut |_, m| on_model(m))
     })?;
+    // Facts have no atom numbers: the output table (everything is shown unless the
+    // program says otherwise, and aia.lp shows what the agent reads) has them all.
+    let best: Option<(Vec<Symbol>, Vec<i64>)> = best.map(|m| (ctl.shown(&m), m.costs));
     let solve = t1.elapsed();
     let stats = StepStats {
         ground,

@@ -15,6 +15,17 @@
 //! `max_name` is the number of activities started so far plus one, so the candidate of
 //! rule 54 is always a fresh name.
 //!
+//! Several explanations can be equally good: a door locked at step 1 or at step 2
+//! explains a failed move at step 3 alike. The solver's choice between them could flip
+//! from one step to the next with no new observation, and with it the trace and, in
+//! principle, the agent's beliefs. So the agent keeps the explanation it holds
+//! ([`History::explanation`], the last step's diagnosis) while it stays optimal: when
+//! the best model does not contain it, a second solve call under the assumptions
+//! `unobserved(A, I)` of the held explanation looks for a model that keeps (and perhaps
+//! extends) it; if that model's cost vector is the optimum's, it is the step's decision
+//! ([`solve_keeping`]). New observations that the held explanation no longer fits, or
+//! fits only at a higher cost, replace it.
+//!
 //! Two reasoners make that call ([`Reasoner`]): the one-shot reasoner
 //! ([`crate::one_shot`]) grounds the whole program at every step; the incremental one
 //! ([`crate::incremental`], the default) grounds only what is new in one session per
@@ -26,7 +37,7 @@ use crate::error::Error;
 use crate::history::History;
 use crate::terms::{binary_at, import};
 use crate::trace::StepStats;
-use aspire_engine::{Control, Symbol, SymbolRef, SymbolTable};
+use aspire_engine::{Atom, AtomLit, Control, Model, SolveSummary, Symbol, SymbolRef, SymbolTable};
 
 /// A reasoner: one decision per reasoning step.
 pub trait Reasoner {
@@ -182,6 +193,69 @@ pub fn read(
         costs,
         stats,
     }
+}
+
+/// The symbols `unobserved(A, I)` of the explanation `history` holds, in `symbols` (a
+/// control's table).
+pub fn held_symbols(history: &History, symbols: &mut SymbolTable) -> Vec<Symbol> {
+    history
+        .explanation
+        .iter()
+        .map(|&(a, i)| {
+            let a = import(history.symbols(), a, symbols);
+            symbols.function_str("unobserved", &[a, Symbol::int(i as i32)], false)
+        })
+        .collect()
+}
+
+/// The atoms of `held` (from [`held_symbols`]) in a control's program, by `atom_of`:
+/// `None` when one of them has no atom (the explanation cannot hold any more).
+pub fn held_atoms(held: &[Symbol], atom_of: impl Fn(Symbol) -> Option<Atom>) -> Option<Vec<Atom>> {
+    held.iter().map(|&s| atom_of(s)).collect()
+}
+
+/// The best model of a reasoning call at step `k`, by `solve` (one solve call under the
+/// given assumptions, each model reported), keeping the `held` explanation when an
+/// optimal model does (see the module docs).
+pub fn solve_keeping(
+    held: Option<&[Atom]>,
+    k: u32,
+    mut solve: impl FnMut(
+        &[AtomLit],
+        &mut dyn FnMut(&Model) -> bool,
+    ) -> Result<SolveSummary, aspire_engine::Error>,
+) -> Result<Option<Model>, Error> {
+    let best = best_model(|on_model| solve(&[], on_model), k)?;
+    let (Some(found), Some(held)) = (&best, held) else {
+        return Ok(best);
+    };
+    if held.iter().all(|&a| found.contains(a)) {
+        return Ok(best);
+    }
+    let assumptions: Vec<AtomLit> = held.iter().map(|a| a.pos()).collect();
+    let kept = best_model(|on_model| solve(&assumptions, on_model), k)?;
+    Ok(match kept {
+        Some(m) if m.costs == found.costs => Some(m),
+        _ => best,
+    })
+}
+
+/// The last (best) model a solve call reports, through `solve`.
+pub fn best_model(
+    solve: impl FnOnce(&mut dyn FnMut(&Model) -> bool) -> Result<SolveSummary, aspire_engine::Error>,
+    k: u32,
+) -> Result<Option<Model>, Error> {
+    let mut best = None;
+    solve(&mut |m| {
+        best = Some(m.clone());
+        true
+    })
+    .map_err(|error| Error::Reasoning {
+        step: k,
+        error,
+        diagnostics: None,
+    })?;
+    Ok(best)
 }
 
 /// The components `activity_component(AN, K, A)` of activity `name`, by `K` (then as

@@ -5,6 +5,7 @@
 //! ```toml
 //! name = "Not expected to achieve goal and re-planning"
 //! domain = "robot"            # the built-in robot domain, or a path ending in .al
+//! sensors = "all"             # optional: "all", or a path ending in .lp
 //! max_len = 8                 # optional, default 8
 //! max_steps = 40              # optional, default 40
 //!
@@ -29,10 +30,16 @@
 //! action = "abandon(my_goal)"
 //! ```
 //!
-//! This module only reads the file: it checks the TOML, the field names and types and the
-//! ranges of numbers, and keeps the span of every string so that the later check against
-//! the domain (unknown fluent, action or sort) can point at the exact place. Every error is
-//! a [`Diagnostic`] in `file:line:col-col` form.
+//! This module only reads the file: it checks the TOML, the field names and types, the
+//! ranges of numbers and the steps of the script, and keeps the span of every string so
+//! that the later check against the domain (unknown fluent, action or sort) can point at
+//! the exact place. Every error is a [`Diagnostic`] in `file:line:col-col` form.
+//!
+//! The controller acts at step 0 (`select(my_goal)`) and at every `[[request]]` step, and
+//! the Theory of Intentions rules out a physical exogenous action concurrent with the
+//! controller's (rule 30, `impossible PEA, MEA`): the mind could never explain such an
+//! event. So an `[[event]]` at step 0 or at a request's step is an error here, rather than
+//! an event the world applies and the agent cannot account for.
 
 use aspire_base::{Diagnostic, Diagnostics, FileId, SourceMap, Span};
 use serde::Deserialize;
@@ -56,6 +63,19 @@ pub enum DomainRef {
         /// The sensor model.
         sensors: String,
     },
+}
+
+/// Where the sensor model of a scenario comes from (`sensors`).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum SensorsRef {
+    /// No `sensors` field: the domain's own model (the robot's, an inline domain's, or
+    /// `X.sensors.lp` beside a domain file `X.al`), else every physical inertial fluent,
+    /// with a warning.
+    Default,
+    /// `sensors = "all"`: the robot observes every physical inertial fluent.
+    All,
+    /// An ASP file defining `senses(F, I)`, resolved relative to the scenario file.
+    File(PathBuf),
 }
 
 /// A string of the scenario (a fluent or an action) with its place in the file.
@@ -107,12 +127,20 @@ pub struct Scenario {
     pub domain: DomainRef,
     /// The span of the `domain` value.
     pub domain_span: Span,
+    /// `sensors`.
+    pub sensors: SensorsRef,
+    /// The span of the `sensors` value (the `domain` value's when there is none).
+    pub sensors_span: Span,
     /// `max_len`: the longest plan considered [default 8] [range 1..=64].
     pub max_len: u32,
     /// `max_steps`: the bound on the loop [default 40] [range 1..=1000].
     pub max_steps: u32,
     /// `[world] holds`: the physical fluents true at step 0 (all others are false).
     pub holds: Vec<Item>,
+    /// The span of the `[world]` table.
+    pub world_span: Span,
+    /// The span of the `[agent]` table.
+    pub agent_span: Span,
     /// `[agent] goal`: `my_goal` holds when all of these hold.
     pub goal: Vec<Item>,
     /// `[agent] told`: observations at step 0 besides what the robot sees.
@@ -130,10 +158,11 @@ pub struct Scenario {
 struct RawScenario {
     name: Spanned<String>,
     domain: Spanned<String>,
+    sensors: Option<Spanned<String>>,
     max_len: Option<Spanned<i64>>,
     max_steps: Option<Spanned<i64>>,
-    world: RawWorld,
-    agent: RawAgent,
+    world: Spanned<RawWorld>,
+    agent: Spanned<RawAgent>,
     #[serde(default)]
     event: Vec<RawEvent>,
     #[serde(default)]
@@ -183,6 +212,8 @@ struct RawRequest {
 pub const DEFAULT_MAX_LEN: u32 = 8;
 /// The default bound on the loop.
 pub const DEFAULT_MAX_STEPS: u32 = 40;
+/// The largest `max_steps`.
+pub const MAX_MAX_STEPS: u32 = 1000;
 
 fn span_of<T>(file: FileId, s: &Spanned<T>) -> Span {
     let r = s.span();
@@ -225,6 +256,44 @@ fn bounded(
     n as u32
 }
 
+/// The step of an event, report or request: in `0..=max_steps`, or an error that says
+/// where the bound comes from and how to raise it.
+fn step_of(
+    file: FileId,
+    v: &Spanned<i64>,
+    max_steps: u32,
+    explicit: bool,
+    diags: &mut Diagnostics,
+) -> u32 {
+    let n = *v.get_ref();
+    if (0..=i64::from(max_steps)).contains(&n) {
+        return n as u32;
+    }
+    let bound = if explicit {
+        format!("{max_steps} is the scenario's max_steps, the last step a run plays")
+    } else {
+        format!(
+            "{max_steps} is max_steps, the last step a run plays, which is {DEFAULT_MAX_STEPS} unless the scenario sets it"
+        )
+    };
+    let raise = if n < 0 {
+        String::new()
+    } else if n <= i64::from(MAX_MAX_STEPS) {
+        format!("; write `max_steps = {n}` at the top of the scenario to play longer")
+    } else {
+        format!("; max_steps is at most {MAX_MAX_STEPS}")
+    };
+    diags.error(
+        span_of(file, v),
+        format!("step must be in 0..={max_steps}, not {n}: {bound}{raise}"),
+    );
+    BAD_STEP
+}
+
+/// The step of an event, report or request out of range (the scenario is rejected): no
+/// step of a run, so that no other check meets it.
+const BAD_STEP: u32 = u32::MAX;
+
 /// Reads a scenario from its text (`dir` resolves a `domain` path).
 pub fn parse_scenario(
     sources: &SourceMap,
@@ -249,10 +318,11 @@ pub fn parse_scenario(
         bounded(file, v, "max_len", 1, 64, diags)
     });
     let max_steps = raw.max_steps.as_ref().map_or(DEFAULT_MAX_STEPS, |v| {
-        bounded(file, v, "max_steps", 1, 1000, diags)
+        bounded(file, v, "max_steps", 1, i64::from(MAX_MAX_STEPS), diags)
     });
+    let explicit_max_steps = raw.max_steps.is_some();
     let step = |v: &Spanned<i64>, diags: &mut Diagnostics| {
-        bounded(file, v, "step", 0, max_steps as i64, diags)
+        step_of(file, v, max_steps, explicit_max_steps, diags)
     };
     let domain_span = inner_span(file, &raw.domain);
     let domain = match raw.domain.get_ref().as_str() {
@@ -264,6 +334,26 @@ pub fn parse_scenario(
                 format!("unknown domain '{other}': use \"robot\" or a path ending in .al"),
             );
             DomainRef::Robot
+        }
+    };
+    let (sensors, sensors_span) = match &raw.sensors {
+        None => (SensorsRef::Default, domain_span),
+        Some(v) => {
+            let span = inner_span(file, v);
+            let sensors = match v.get_ref().as_str() {
+                "all" => SensorsRef::All,
+                p if p.ends_with(".lp") => SensorsRef::File(dir.join(p)),
+                other => {
+                    diags.error(
+                        span,
+                        format!(
+                            "unknown sensor model '{other}': use \"all\" or a path ending in .lp"
+                        ),
+                    );
+                    SensorsRef::Default
+                }
+            };
+            (sensors, span)
         }
     };
     let mut events = Vec::new();
@@ -295,22 +385,50 @@ pub fn parse_scenario(
             action: item(file, &r.action),
         });
     }
-    if raw.agent.goal.is_empty() {
+    for (e, raw_event) in events.iter().zip(&raw.event) {
+        let controller = if e.step == BAD_STEP {
+            None
+        } else if e.step == 0 {
+            Some("select(my_goal)")
+        } else {
+            requests
+                .iter()
+                .find(|r| r.step == e.step)
+                .map(|r| r.action.text.as_str())
+        };
+        if let Some(action) = controller {
+            diags.error(
+                span_of(file, &raw_event.step),
+                format!(
+                    "an [[event]] cannot be at step {}: the controller's {action} is at that step, and the Theory of Intentions rules out a physical exogenous action concurrent with the controller's (rule 30, `impossible PEA, MEA`), so the agent could never explain it; move the event to another step",
+                    e.step
+                ),
+            );
+        }
+    }
+    if raw.agent.get_ref().goal.is_empty() {
         diags.error(
             span_of(file, &raw.name),
             "[agent] goal must name at least one fluent",
         );
     }
+    let world_span = span_of(file, &raw.world);
+    let agent_span = span_of(file, &raw.agent);
+    let (world, agent) = (raw.world.into_inner(), raw.agent.into_inner());
     Some(Scenario {
         file,
         name: raw.name.into_inner(),
         domain,
         domain_span,
+        sensors,
+        sensors_span,
         max_len,
         max_steps,
-        holds: raw.world.holds.iter().map(|s| item(file, s)).collect(),
-        goal: raw.agent.goal.iter().map(|s| item(file, s)).collect(),
-        told: raw.agent.told.iter().map(|s| item(file, s)).collect(),
+        holds: world.holds.iter().map(|s| item(file, s)).collect(),
+        world_span,
+        agent_span,
+        goal: agent.goal.iter().map(|s| item(file, s)).collect(),
+        told: agent.told.iter().map(|s| item(file, s)).collect(),
         events,
         reports,
         requests,
@@ -379,7 +497,7 @@ action = "abandon(my_goal)"
             .map(|d| d.render_plain(&sources))
             .collect::<String>();
         assert!(
-            text.contains("s.toml:12:8-10: error: step must be in 0..=40, not 99"),
+            text.contains("s.toml:12:8-10: error: step must be in 0..=40, not 99: 40 is max_steps, the last step a run plays, which is 40 unless the scenario sets it; write `max_steps = 99` at the top of the scenario to play longer"),
             "{text}"
         );
         let (sources, diags, _) = parse(&GOOD.replace("[world]", "colour = 1\n[world]"));
@@ -388,6 +506,73 @@ action = "abandon(my_goal)"
             .map(|d| d.render_plain(&sources))
             .collect::<String>();
         assert!(text.contains("unknown field `colour`"), "{text}");
+    }
+
+    #[test]
+    fn an_event_at_a_controller_step_is_an_error() {
+        let events = "[[event]]\nstep = 3\naction = \"exo_lock(library)\"\n\n[[event]]\nstep = 0\naction = \"exo_lock(library)\"\n";
+        let (sources, diags, _) = parse(&format!("{GOOD}\n{events}"));
+        let text = diags
+            .iter()
+            .map(|d| d.render_plain(&sources))
+            .collect::<String>();
+        assert!(
+            text.contains("s.toml:16:8-9: error: an [[event]] cannot be at step 3: the controller's abandon(my_goal) is at that step"),
+            "{text}"
+        );
+        assert!(
+            text.contains("s.toml:20:8-9: error: an [[event]] cannot be at step 0: the controller's select(my_goal)"),
+            "{text}"
+        );
+    }
+
+    #[test]
+    fn the_sensor_model_is_all_a_file_or_the_default() {
+        let (_, diags, s) = parse(&GOOD.replace(
+            "domain = \"robot\"",
+            "domain = \"robot\"\nsensors = \"all\"",
+        ));
+        assert!(diags.is_empty());
+        assert_eq!(s.unwrap().sensors, SensorsRef::All);
+        let (_, _, s) = parse(&GOOD.replace(
+            "domain = \"robot\"",
+            "domain = \"robot\"\nsensors = \"eyes.lp\"",
+        ));
+        assert_eq!(
+            s.unwrap().sensors,
+            SensorsRef::File(PathBuf::from("dir/eyes.lp"))
+        );
+        let (_, _, s) = parse(GOOD);
+        assert_eq!(s.unwrap().sensors, SensorsRef::Default);
+        let (sources, diags, _) = parse(&GOOD.replace(
+            "domain = \"robot\"",
+            "domain = \"robot\"\nsensors = \"eyes\"",
+        ));
+        let text = diags
+            .iter()
+            .map(|d| d.render_plain(&sources))
+            .collect::<String>();
+        assert!(
+            text.contains("s.toml:3:12-16: error: unknown sensor model 'eyes'"),
+            "{text}"
+        );
+    }
+
+    #[test]
+    fn a_step_beyond_an_explicit_bound_names_it() {
+        let (sources, diags, _) = parse(
+            &GOOD
+                .replace("step = 3", "step = 2000")
+                .replace("domain = \"robot\"", "domain = \"robot\"\nmax_steps = 50"),
+        );
+        let text = diags
+            .iter()
+            .map(|d| d.render_plain(&sources))
+            .collect::<String>();
+        assert!(
+            text.contains("error: step must be in 0..=50, not 2000: 50 is the scenario's max_steps, the last step a run plays; max_steps is at most 1000"),
+            "{text}"
+        );
     }
 
     #[test]

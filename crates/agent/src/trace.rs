@@ -7,10 +7,17 @@
 //! each other.
 //!
 //! The text form gives, per step: the step and who acted, the action and whether it
-//! happened, what the robot observed, its diagnosis, what it believes, the plan of a new
-//! activity, and the exogenous events. The JSON form is one object per step with at
-//! least `step`, `actor`, `action`, `happened`, `observed`, `diagnosis` (and `plan` for
-//! `start`), then one summary object.
+//! happened, what the robot observed before it acted, its diagnosis, what it believes,
+//! the plan of a new activity, the exogenous events that happened, and those that could
+//! not (their executability conditions failed in the world's state). Its legend is in
+//! `aspire agent run --help` and docs/al.md.
+//!
+//! The JSON form ([`json_lines`]) is one object per line: a `start` record (the format's
+//! name and version, the scenario, its warnings), one `step` record per step, and a
+//! `summary`. Every record has `type` and `scenario`; every key of a record type is
+//! always there (empty lists, `null`), and a diagnosis is a list of
+//! `{"action": …, "step": …}` objects. docs/agent-json.md is the schema; a change to it
+//! changes [`JSON_VERSION`].
 
 use serde_json::{Value, json};
 use std::fmt::Write as _;
@@ -46,10 +53,24 @@ pub struct TraceStep {
     pub plan: Vec<String>,
     /// The exogenous events that happened in the world at this step.
     pub events: Vec<String>,
+    /// The scenario's exogenous events of this step that did not happen: their
+    /// executability conditions failed in the world's state.
+    pub impossible_events: Vec<String>,
     /// A remark (why the agent finished without an answer set).
     pub note: Option<String>,
     /// Grounding/solving measurements of the reasoning call.
     pub stats: Option<StepStats>,
+}
+
+/// A warning about a scenario or its domain (a law that holds for every value of a
+/// variable, a fluent the agent does not know at step 0, …), rendered.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Warning {
+    /// As the command line prints it: `file:line:col-col: warning: …` with the source
+    /// lines and notes, and a blank line after.
+    pub text: String,
+    /// Its first line only.
+    pub line: String,
 }
 
 /// How a run ended.
@@ -77,6 +98,8 @@ pub struct Trace {
     pub final_state: Vec<String>,
     /// Whether the goal holds in the final true state.
     pub goal_reached: bool,
+    /// The warnings about the scenario and its domain.
+    pub warnings: Vec<Warning>,
 }
 
 impl Trace {
@@ -126,7 +149,7 @@ fn observed(s: &TraceStep) -> Vec<String> {
     s.observed.iter().map(|(f, v)| literal(f, *v)).collect()
 }
 
-fn diagnosis(s: &TraceStep) -> Vec<String> {
+fn diagnosis_text(s: &TraceStep) -> Vec<String> {
     s.diagnosis
         .iter()
         .map(|(a, i)| format!("{a}@{i}"))
@@ -150,7 +173,7 @@ pub fn text(trace: &Trace, stats: bool) -> String {
         let _ = writeln!(t, "step {:<2} {who:<10} {}{result}", s.step, s.action);
         let _ = writeln!(t, "        observed   {}", observed(s).join(" "));
         if s.actor == Actor::Agent {
-            let d = diagnosis(s);
+            let d = diagnosis_text(s);
             let _ = writeln!(
                 t,
                 "        diagnosis  {}",
@@ -167,6 +190,13 @@ pub fn text(trace: &Trace, stats: bool) -> String {
         }
         if !s.events.is_empty() {
             let _ = writeln!(t, "        events     {} (unobserved)", s.events.join(" "));
+        }
+        if !s.impossible_events.is_empty() {
+            let _ = writeln!(
+                t,
+                "        impossible {} (not executable in the world's state: it did not happen)",
+                s.impossible_events.join(" ")
+            );
         }
         if let Some(n) = &s.note {
             let _ = writeln!(t, "        note       {n}");
@@ -203,61 +233,80 @@ pub fn text(trace: &Trace, stats: bool) -> String {
     t
 }
 
-/// One JSON object per step, then the summary, each on its own line.
+/// The name of the JSON lines format, in its `start` record.
+pub const JSON_FORMAT: &str = "aspire-agent-trace";
+
+/// The version of the JSON lines format (docs/agent-json.md).
+pub const JSON_VERSION: u32 = 1;
+
+/// The name of an actor in the JSON lines.
+fn actor(a: Actor) -> &'static str {
+    match a {
+        Actor::Agent => "agent",
+        Actor::Controller => "controller",
+    }
+}
+
+/// The JSON lines of a trace: the `start` record, one `step` record per step, the
+/// `summary`; `stats` adds the measurements of each reasoning step (`null` otherwise).
 pub fn json_lines(trace: &Trace, stats: bool) -> String {
     let mut t = String::new();
+    let mut line = |v: Value| {
+        let _ = writeln!(t, "{v}");
+    };
+    let warnings: Vec<&str> = trace.warnings.iter().map(|w| w.line.as_str()).collect();
+    line(json!({
+        "type": "start",
+        "format": JSON_FORMAT,
+        "version": JSON_VERSION,
+        "scenario": trace.name,
+        "warnings": warnings,
+    }));
     for s in &trace.steps {
-        let mut o = serde_json::Map::new();
-        o.insert("step".into(), json!(s.step));
-        o.insert(
-            "actor".into(),
-            json!(if s.actor == Actor::Agent {
-                "agent"
-            } else {
-                "controller"
+        let diagnosis: Vec<Value> = s
+            .diagnosis
+            .iter()
+            .map(|(a, i)| json!({"action": a, "step": i}))
+            .collect();
+        let st = match (stats, &s.stats) {
+            (true, Some(st)) => json!({
+                "wait_ms": st.wait.as_secs_f64() * 1e3,
+                "ground_ms": st.ground.as_secs_f64() * 1e3,
+                "solve_ms": st.solve.as_secs_f64() * 1e3,
+                "atoms": st.atoms,
+                "rules": st.rules,
             }),
-        );
-        o.insert("action".into(), json!(s.action));
-        o.insert("happened".into(), json!(s.happened));
-        o.insert("observed".into(), json!(observed(s)));
-        o.insert("diagnosis".into(), json!(diagnosis(s)));
-        if s.actor == Actor::Agent {
-            o.insert("beliefs".into(), json!(s.beliefs));
-        }
-        if s.action.starts_with("start(") {
-            o.insert("plan".into(), json!(s.plan));
-        }
-        o.insert("events".into(), json!(s.events));
-        if let Some(n) = &s.note {
-            o.insert("note".into(), json!(n));
-        }
-        if let (true, Some(st)) = (stats, &s.stats) {
-            o.insert(
-                "stats".into(),
-                json!({
-                    "wait_ms": st.wait.as_secs_f64() * 1e3,
-                    "ground_ms": st.ground.as_secs_f64() * 1e3,
-                    "solve_ms": st.solve.as_secs_f64() * 1e3,
-                    "atoms": st.atoms,
-                    "rules": st.rules,
-                }),
-            );
-        }
-        let _ = writeln!(t, "{}", Value::Object(o));
-    }
-    let summary = json!({
-        "summary": {
+            _ => Value::Null,
+        };
+        line(json!({
+            "type": "step",
             "scenario": trace.name,
-            "outcome": match trace.outcome {
-                Outcome::Finished => "finished",
-                Outcome::OutOfSteps => "out of steps",
-                Outcome::Stopped => "stopped by an error",
-            },
-            "actions": trace.agent_actions(),
-            "goal_reached": trace.goal_reached,
-            "final_state": trace.final_state,
-        }
-    });
-    let _ = writeln!(t, "{summary}");
+            "step": s.step,
+            "actor": actor(s.actor),
+            "action": s.action,
+            "happened": s.happened,
+            "observed": observed(s),
+            "diagnosis": diagnosis,
+            "beliefs": s.beliefs,
+            "plan": s.plan,
+            "events": s.events,
+            "impossible_events": s.impossible_events,
+            "note": s.note,
+            "stats": st,
+        }));
+    }
+    line(json!({
+        "type": "summary",
+        "scenario": trace.name,
+        "outcome": match trace.outcome {
+            Outcome::Finished => "finished",
+            Outcome::OutOfSteps => "out of steps",
+            Outcome::Stopped => "stopped by an error",
+        },
+        "steps": trace.steps.last().map_or(0, |s| s.step),
+        "actions": trace.agent_actions(),
+        "goal_reached": trace.goal_reached,
+        "final_state": trace.final_state,
+    }));
     t
 }

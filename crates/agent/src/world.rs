@@ -11,8 +11,10 @@
 //! agent's runs"). Mental actions (`start`, `stop`, `finish`, `select`, `abandon`) are
 //! the agent's and its controller's own: they always happen and do not touch the world.
 //!
-//! Sensing evaluates the sensor model (`senses(F,I)`, see [`crate::domain`]) on the true
-//! state: what the robot observes at each step.
+//! Sensing evaluates the sensor model (`senses(F,I)`, see [`crate::sensors`]) on the true
+//! state: what the robot observes at each step. A sensed term that is not a physical
+//! inertial fluent stops the run ([`WorldFailure::SensedNonFluent`]): its value is not
+//! part of the state, and an observation of it would mislead the agent.
 
 use crate::domain::Knowledge;
 use crate::error::{Error, WorldFailure};
@@ -68,6 +70,19 @@ impl<'k> World<'k> {
         &self.state
     }
 
+    /// The physical defined fluents that hold in the current state (their definitions,
+    /// the domain's state constraints, evaluated on it).
+    pub fn defined_now(&self) -> Result<BTreeSet<String>, Error> {
+        let facts = self.state_facts() + "step(0).\n";
+        let (ctl, model) = self.solve(&facts)?;
+        let model = model.ok_or(Error::World(WorldFailure::State))?;
+        Ok(model
+            .iter()
+            .filter_map(|&s| holds_at(&ctl, s, 0))
+            .filter(|f| self.knowledge.defined_fluents.contains(f))
+            .collect())
+    }
+
     fn state_facts(&self) -> String {
         let mut t = String::new();
         for f in &self.state {
@@ -79,26 +94,7 @@ impl<'k> World<'k> {
 
     /// Grounds and solves the world program with `facts`; returns the true atoms' symbols.
     fn solve(&self, facts: &str) -> Result<(Control, Option<Vec<Symbol>>), Error> {
-        let mut ctl =
-            Control::with_symbols(Options::default(), self.knowledge.world_symbols.clone());
-        ctl.add_ast(&self.knowledge.world);
-        ctl.add_text("<world>", facts);
-        if let Err(error) = ctl.ground() {
-            return Err(Error::WorldProgram {
-                error,
-                diagnostics: Some(ctl.diagnostics().render(ctl.sources())),
-            });
-        }
-        let mut found = None;
-        ctl.solve(&[], &mut |c, m| {
-            found = Some(c.shown(m));
-            false
-        })
-        .map_err(|error| Error::WorldProgram {
-            error,
-            diagnostics: None,
-        })?;
-        Ok((ctl, found))
+        solve_world(self.knowledge, &self.knowledge.world, facts)
     }
 
     /// What the robot senses in the current state: `(fluent, value)` pairs, in the
@@ -112,6 +108,9 @@ impl<'k> World<'k> {
         for &s in &model {
             if let Some((f, 0)) = binary_at(t, s, "senses") {
                 let text = t.to_string(f);
+                if !self.knowledge.fluents.contains(&text) {
+                    return Err(Error::World(WorldFailure::SensedNonFluent(text)));
+                }
                 let value = self.state.contains(&text);
                 out.push((text, value, f));
             }
@@ -213,6 +212,35 @@ impl<'k> World<'k> {
         let (ctl, model) = self.solve(&facts)?;
         Ok(model.map(|m| (ctl, m)))
     }
+}
+
+/// Grounds and solves `program` (a program in the names of the world's symbol table,
+/// the world's or one made from it) with `facts`; returns the control and the first
+/// model's shown symbols, if there is a model.
+pub(crate) fn solve_world(
+    knowledge: &Knowledge,
+    program: &aspire_syntax::ast::Program,
+    facts: &str,
+) -> Result<(Control, Option<Vec<Symbol>>), Error> {
+    let mut ctl = Control::with_symbols(Options::default(), knowledge.world_symbols.clone());
+    ctl.add_ast(program);
+    ctl.add_text("<world>", facts);
+    if let Err(error) = ctl.ground() {
+        return Err(Error::WorldProgram {
+            error,
+            diagnostics: Some(ctl.diagnostics().render(ctl.sources())),
+        });
+    }
+    let mut found = None;
+    ctl.solve(&[], &mut |c, m| {
+        found = Some(c.shown(m));
+        false
+    })
+    .map_err(|error| Error::WorldProgram {
+        error,
+        diagnostics: None,
+    })?;
+    Ok((ctl, found))
 }
 
 /// `holds(F, step)` → `F` printed.

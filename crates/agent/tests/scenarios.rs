@@ -190,35 +190,126 @@ fn scenario_6_goal_failure() {
     assert!(t.goal_reached && has(&t, "loc(book1,library)") && has(&t, "loc(book2,library)"));
 }
 
+/// The keys of each record type of the JSON lines (docs/agent-json.md), sorted.
+const START_KEYS: [&str; 5] = ["format", "scenario", "type", "version", "warnings"];
+const STEP_KEYS: [&str; 14] = [
+    "action",
+    "actor",
+    "beliefs",
+    "diagnosis",
+    "events",
+    "happened",
+    "impossible_events",
+    "note",
+    "observed",
+    "plan",
+    "scenario",
+    "stats",
+    "step",
+    "type",
+];
+const SUMMARY_KEYS: [&str; 7] = [
+    "actions",
+    "final_state",
+    "goal_reached",
+    "outcome",
+    "scenario",
+    "steps",
+    "type",
+];
+
+fn keys(v: &serde_json::Value) -> Vec<&str> {
+    v.as_object()
+        .expect("an object")
+        .keys()
+        .map(String::as_str)
+        .collect()
+}
+
 #[test]
-fn json_lines_have_the_required_fields() {
+fn json_lines_follow_the_schema() {
     let t = run(4);
     let text = aspire_agent::trace::json_lines(&t, false);
     let lines: Vec<serde_json::Value> = text
         .lines()
         .map(|l| serde_json::from_str(l).expect("json"))
         .collect();
-    assert_eq!(lines.len(), t.steps.len() + 1);
-    assert_eq!(lines[0]["actor"], "controller");
-    assert_eq!(lines[0]["action"], "select(my_goal)");
-    assert_eq!(lines[0]["step"], 0);
-    for l in &lines[..lines.len() - 1] {
-        for key in [
-            "step",
-            "actor",
-            "action",
-            "happened",
+    assert_eq!(lines.len(), t.steps.len() + 2);
+    let name = "Unexpected failure to execute, diagnosis, and re-planning";
+    let start = &lines[0];
+    assert_eq!(keys(start), START_KEYS);
+    assert_eq!(start["type"], "start");
+    assert_eq!(start["format"], "aspire-agent-trace");
+    assert_eq!(start["version"], aspire_agent::trace::JSON_VERSION);
+    assert_eq!(start["warnings"], serde_json::json!([]));
+    let steps = &lines[1..lines.len() - 1];
+    for l in steps {
+        // Every key is there, whoever acted: empty lists and nulls, never a gap.
+        assert_eq!(keys(l), STEP_KEYS, "{l}");
+        assert_eq!(l["type"], "step");
+        assert_eq!(l["scenario"], name);
+        for list in [
             "observed",
             "diagnosis",
+            "beliefs",
+            "plan",
+            "events",
+            "impossible_events",
         ] {
-            assert!(l.get(key).is_some(), "{key} missing in {l}");
+            assert!(l[list].is_array(), "{list} in {l}");
         }
+        assert!(l["stats"].is_null());
     }
-    assert!(lines[1]["plan"].as_array().is_some_and(|p| p.len() == 4));
-    let failed = lines
+    assert_eq!(steps[0]["actor"], "controller");
+    assert_eq!(steps[0]["action"], "select(my_goal)");
+    assert_eq!(steps[0]["step"], 0);
+    assert_eq!(steps[0]["beliefs"], serde_json::json!([]));
+    assert!(steps[1]["plan"].as_array().is_some_and(|p| p.len() == 4));
+    let failed = steps
         .iter()
         .find(|l| l["action"] == "move(rob1,library)")
         .expect("the failed move");
     assert_eq!(failed["happened"], false);
-    assert_eq!(lines.last().unwrap()["summary"]["goal_reached"], true);
+    let stop = steps
+        .iter()
+        .find(|l| l["action"] == "stop(1)")
+        .expect("stop(1)");
+    assert_eq!(
+        stop["diagnosis"],
+        serde_json::json!([{"action": "exo_lock(library)", "step": 1}])
+    );
+    let summary = lines.last().expect("a summary");
+    assert_eq!(keys(summary), SUMMARY_KEYS);
+    assert_eq!(summary["type"], "summary");
+    assert_eq!(summary["scenario"], name);
+    assert_eq!(summary["goal_reached"], true);
+    assert_eq!(summary["steps"], 10);
+    // With --stats, each reasoning step has its measurements.
+    let text = aspire_agent::trace::json_lines(&t, true);
+    let agent_step: serde_json::Value =
+        serde_json::from_str(text.lines().nth(2).expect("step 1")).expect("json");
+    assert!(agent_step["stats"]["atoms"].is_u64(), "{agent_step}");
+}
+
+/// The diagnosis does not flip between equally good explanations without new
+/// information: once the robot of scenario 5 explains its failed move by the library
+/// locked at step 1, it keeps that explanation (a lock at step 2 explains it as well).
+#[test]
+fn the_held_explanation_is_kept_while_it_stays_optimal() {
+    for config in [Config::default(), Config::one_shot()] {
+        let t = run_builtin(4, &config).expect("scenario 5 runs");
+        let diagnoses: Vec<Vec<(String, u32)>> = t
+            .steps
+            .iter()
+            .filter(|s| !s.diagnosis.is_empty())
+            .map(|s| s.diagnosis.clone())
+            .collect();
+        assert!(!diagnoses.is_empty());
+        assert!(
+            diagnoses
+                .iter()
+                .all(|d| *d == [("exo_lock(library)".to_string(), 1)]),
+            "{diagnoses:?}"
+        );
+    }
 }

@@ -48,7 +48,6 @@ use crate::history::History;
 use crate::one_shot;
 use crate::reasoner::{Config, Decision, Reasoner};
 use crate::trace::StepStats;
-use session::best_model;
 use std::sync::Arc;
 use std::time::Instant;
 use worker::{Job, Worker};
@@ -149,6 +148,7 @@ impl Reasoner for Incremental {
         // the worker while its solving half solves this step here.
         let started = Instant::now();
         session.ground(&knowledge.exogenous_actions, history, k)?;
+        let held = session.held(history);
         let ground = started.elapsed();
         let mut half = session
             .ctl
@@ -167,7 +167,9 @@ impl Reasoner for Incremental {
             Ok(session)
         }));
         let started = Instant::now();
-        let best = best_model(|on_model| half.solve(&[], on_model), k);
+        let best = crate::reasoner::solve_keeping(held.as_deref(), k, |assumptions, on_model| {
+            half.solve(assumptions, on_model)
+        });
         let solve = started.elapsed();
         let joined = Instant::now();
         let mut session = self.joined(k)?;

@@ -311,8 +311,11 @@ impl Session {
         self.ground(&knowledge.exogenous_actions, history, k)?;
         let ground = t0.elapsed();
         let t1 = Instant::now();
+        let held = self.held(history);
         let ctl = &mut self.ctl;
-        let best = best_model(|on_model| ctl.solve(&[], &mut |_, m| on_model(m)), k)?;
+        let best = reasoner::solve_keeping(held.as_deref(), k, |assumptions, on_model| {
+            ctl.solve(assumptions, &mut |_, m| on_model(m))
+        })?;
         let stats = StepStats {
             ahead: std::mem::take(&mut self.ahead),
             ground,
@@ -320,6 +323,14 @@ impl Session {
             ..StepStats::default()
         };
         Ok(self.read(knowledge, best, stats, k, history))
+    }
+
+    /// The atoms of the explanation `history` holds in the session's program, once the
+    /// step is grounded (see [`reasoner::solve_keeping`]).
+    pub fn held(&mut self, history: &History) -> Option<Vec<aspire_engine::Atom>> {
+        let held = reasoner::held_symbols(history, self.ctl.symbols_mut());
+        let ctl = self.ctl.control();
+        reasoner::held_atoms(&held, |s| ctl.atom_of(s))
     }
 
     /// The decision of step `k` read from the best model of its solve call, with the
@@ -338,24 +349,4 @@ impl Session {
         let best = best.map(|m| (ctl.shown(&m), m.costs));
         reasoner::read(ctl, knowledge, best, stats, k, history.symbols_mut())
     }
-}
-
-/// The last (best) model a solve call reports, through `solve`.
-pub(super) fn best_model(
-    solve: impl FnOnce(
-        &mut dyn FnMut(&Model) -> bool,
-    ) -> Result<aspire_engine::SolveSummary, aspire_engine::Error>,
-    k: u32,
-) -> Result<Option<Model>, Error> {
-    let mut best = None;
-    solve(&mut |m| {
-        best = Some(m.clone());
-        true
-    })
-    .map_err(|error| Error::Reasoning {
-        step: k,
-        error,
-        diagnostics: None,
-    })?;
-    Ok(best)
 }
