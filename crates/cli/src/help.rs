@@ -116,9 +116,27 @@ of the built-in domain.
 
 Options:
 
-  --json     : print one JSON object per step
-  --stats,-s : print solver statistics per step
+  --json     : print JSON lines (a start record, one record per step, a summary;
+               the schema is docs/agent-json.md)
+  --stats,-s : print the grounding and solving times and sizes of each step
   --help,-h  : print this help and exit
+
+Reading the trace: a step is one line `step K ACTOR ACTION`, then
+  observed    what the robot saw at step K, before the step's action (its sensor
+              model on the true state, what it is told, the reports of step K)
+  diagnosis   the unobserved exogenous actions (action@step) the agent assumes to
+              explain all it observed so far; it keeps one explanation while it
+              stays among the best, and `none` needs none
+  believes    the physical fluents it believes true at step K
+  plan        the plan of an activity it starts
+  events      the scenario's exogenous events that happened at step K, unseen
+  impossible  the scenario's events of step K that could not happen
+  note        why the agent stopped, when it had no consistent intention
+An action marked `(failed: it did not happen)` was attempted but impossible in the
+world. Warnings about the scenario and its domain go to standard error.
+
+Exit codes: 0 every scenario ran, 65 an error in a scenario or its domain, 1 an error
+in the command line.
 ";
 
 /// The help of `aspire al`.

@@ -218,10 +218,10 @@ fn run_scenario_file(path: &std::path::Path, config: &aspire_agent::Config) -> A
 }
 
 /// A run of the agent: its trace, or the trace so far (if it started) and the message.
-type AgentRun = Result<aspire_agent::Trace, (Option<aspire_agent::Trace>, String)>;
+type AgentRun = Result<aspire_agent::Trace, (Option<Box<aspire_agent::Trace>>, String)>;
 
-fn agent_error(e: aspire_agent::Error) -> (Option<aspire_agent::Trace>, String) {
-    (e.trace().cloned(), e.to_string())
+fn agent_error(e: aspire_agent::Error) -> (Option<Box<aspire_agent::Trace>>, String) {
+    (e.trace().cloned().map(Box::new), e.to_string())
 }
 
 /// `aspire agent run [--json] [--stats] [FILE|DIR]...`: run agent scenarios (the six
@@ -261,6 +261,14 @@ fn run_agent(args: &args::AgentArgs) -> ExitCode {
     let mut failed = false;
     let mut out = String::new();
     let render = |t: &aspire_agent::Trace, out: &mut String| {
+        // The warnings about a scenario go to standard error, before its trace.
+        if !t.warnings.is_empty() {
+            out_text(out);
+            out.clear();
+            for w in &t.warnings {
+                err_text(&w.text);
+            }
+        }
         if args.json {
             out.push_str(&aspire_agent::trace::json_lines(t, stats));
         } else {
