@@ -22,7 +22,7 @@
 //!   effect sets it, and the agent plans as if it could be either.
 
 use crate::domain::{Knowledge, fluent_literal};
-use crate::error::Error;
+use crate::error::{Error, WorldFailure};
 use crate::scenario::Scenario;
 use crate::terms::int;
 use crate::world::{World, solve_world};
@@ -58,11 +58,15 @@ pub fn check(
         let (f, _) = fluent_literal(i, &mut table)?;
         holds.insert(table.to_string(f));
     }
-    if !violations(scenario, knowledge, &holds, diags)? {
-        return Ok(());
-    }
+    let world = match World::new(knowledge, holds.iter().cloned()) {
+        Ok(w) => w,
+        Err(Error::World(WorldFailure::InitialState)) => {
+            return violations(scenario, knowledge, &holds, diags);
+        }
+        Err(e) => return Err(e),
+    };
     functional(scenario, knowledge, &holds, diags);
-    unknown(scenario, knowledge, &holds, diags)
+    unknown(scenario, knowledge, &world, diags)
 }
 
 /// The facts of a closed state at step 0.
@@ -131,21 +135,15 @@ fn reads_occurs(rule: &Rule, strings: &Strings) -> bool {
     })
 }
 
-/// Reports the state constraints the initial state violates; `Ok(true)` when it
-/// violates none (the state is consistent).
+/// Reports the state constraints the initial state violates (the world has no model
+/// for it).
 fn violations(
     scenario: &Scenario,
     knowledge: &Knowledge,
     holds: &BTreeSet<String>,
     diags: &mut Diagnostics,
-) -> Result<bool, Error> {
+) -> Result<(), Error> {
     let facts = state_facts(holds);
-    if solve_world(knowledge, &knowledge.world, &facts)?
-        .1
-        .is_some()
-    {
-        return Ok(true);
-    }
     // The check program: each state constraint on an inertial fluent becomes
     // `violated(n, F) :- body, complement of the head`.
     let mut symbols = knowledge.world_symbols.clone();
@@ -242,7 +240,7 @@ fn violations(
         }
         diags.push(d);
     }
-    Ok(false)
+    Ok(())
 }
 
 /// A functional fluent: name, arity, the position of its value, and the law that says
@@ -391,10 +389,9 @@ fn named(names: &[&String]) -> String {
 fn unknown(
     scenario: &Scenario,
     knowledge: &Knowledge,
-    holds: &BTreeSet<String>,
+    world: &World<'_>,
     diags: &mut Diagnostics,
 ) -> Result<(), Error> {
-    let world = World::new(knowledge, holds.iter().cloned())?;
     let mut table = SymbolTable::new();
     let mut facts = String::from("step(0).\n");
     let add = |f: String, v: bool, facts: &mut String| {
