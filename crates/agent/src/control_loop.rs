@@ -21,13 +21,14 @@
 //! fail: when a reasoning call has no answer set, the agent finishes, and the trace says
 //! why.
 
-use crate::domain::{self, Knowledge};
+use crate::domain::Knowledge;
 use crate::error::Error;
 use crate::history::{Activity, History};
 use crate::incremental::Incremental;
 use crate::one_shot::OneShot;
 use crate::reasoner::{Config, Reasoner};
 use crate::scenario::Scenario;
+use crate::terms;
 use crate::trace::{Actor, Outcome, Trace, TraceStep};
 use crate::world::{Transition, World};
 use aspire_program::{Symbol, SymbolRef};
@@ -49,7 +50,7 @@ pub fn run_with(
         .holds
         .iter()
         .map(|i| {
-            let (f, _) = domain::fluent_literal(i, history.symbols_mut())?;
+            let (f, _) = terms::fluent_literal(i, history.symbols_mut())?;
             Ok(history.text(f))
         })
         .collect::<Result<_, Error>>()?;
@@ -57,7 +58,7 @@ pub fn run_with(
         .goal
         .iter()
         .map(|i| {
-            let (f, v) = domain::fluent_literal(i, history.symbols_mut())?;
+            let (f, v) = terms::fluent_literal(i, history.symbols_mut())?;
             Ok((history.text(f), v))
         })
         .collect::<Result<_, Error>>()?;
@@ -127,7 +128,7 @@ fn play(
             .iter()
             .filter(|e| e.step == k)
             .map(|e| {
-                let a = domain::action(&e.action, history.symbols_mut())?;
+                let a = terms::action(&e.action, history.symbols_mut())?;
                 Ok(history.text(a))
             })
             .collect()
@@ -136,7 +137,7 @@ fn play(
     // Step 0: the robot senses, is told, and the controller selects the goal.
     sense(world, history, 0)?;
     for t in &scenario.told {
-        let (f, v) = domain::fluent_literal(t, history.symbols_mut())?;
+        let (f, v) = terms::fluent_literal(t, history.symbols_mut())?;
         history.observe(f, v, 0);
     }
     record_reports(scenario, 0, history)?;
@@ -174,7 +175,7 @@ fn play(
         let events = events_at(k, history)?;
         let observed = observed_at(history, k);
         if let Some(r) = scenario.requests.iter().find(|r| r.step == k) {
-            let a = domain::action(&r.action, history.symbols_mut())?;
+            let a = terms::action(&r.action, history.symbols_mut())?;
             history.happened(a, true, k);
             let mut actions = vec![history.text(a)];
             actions.extend(events.iter().cloned());
@@ -304,7 +305,7 @@ fn started_activity(history: &History, action: Symbol) -> Option<u32> {
 
 fn record_reports(scenario: &Scenario, k: u32, history: &mut History) -> Result<(), Error> {
     for r in scenario.reports.iter().filter(|r| r.step == k) {
-        let (f, _) = domain::fluent_literal(&r.fluent, history.symbols_mut())?;
+        let (f, _) = terms::fluent_literal(&r.fluent, history.symbols_mut())?;
         history.observe(f, r.value, k);
     }
     Ok(())

@@ -20,28 +20,12 @@
 //! domain's translation (laws without ground instances, variables only in a head) and of
 //! these checks come with the knowledge ([`Knowledge::warnings`]).
 
-use crate::error::Error;
-use crate::scenario::{DomainRef, Item, Scenario};
+use crate::scenario::{DomainRef, Item, ReadFile, Scenario};
 use crate::{sensors, signature};
 use aspire_base::{Diagnostics, SourceMap};
-use aspire_program::{Symbol, SymbolTable};
+use aspire_program::SymbolTable;
 use aspire_syntax::ast::Program;
 use std::collections::BTreeSet;
-use std::path::Path;
-
-/// How the agent reads a file a scenario names (a domain `.al` file, the sensor model
-/// beside it) as bytes, decoded by the agent so that text that is not UTF-8 is an error
-/// at its line and column: the caller's file system (the CLI passes `std::fs::read`),
-/// or [`no_files`].
-pub type ReadFile<'a> = &'a dyn Fn(&Path) -> std::io::Result<Vec<u8>>;
-
-/// A [`ReadFile`] for runs without a file system: every read fails.
-pub fn no_files(path: &Path) -> std::io::Result<Vec<u8>> {
-    Err(std::io::Error::new(
-        std::io::ErrorKind::NotFound,
-        format!("{}: no files to read from", path.display()),
-    ))
-}
 
 /// The compiled knowledge of one scenario.
 #[derive(Clone, Debug)]
@@ -224,25 +208,4 @@ pub fn compile(
 fn goal_al(goal: &[Item]) -> String {
     let body: Vec<&str> = goal.iter().map(|i| i.text.as_str()).collect();
     format!("my_goal if {}.\n", body.join(", "))
-}
-
-/// A fluent literal of a scenario: the fluent (a symbol of `symbols`) and its sign.
-pub fn fluent_literal(item: &Item, symbols: &mut SymbolTable) -> Result<(Symbol, bool), Error> {
-    let (text, positive) = match item.text.strip_prefix('-') {
-        Some(rest) => (rest.trim(), false),
-        None => (item.text.as_str(), true),
-    };
-    let sym = symbols.parse(text).map_err(|e| Error::NotGround {
-        text: item.text.clone(),
-        message: e.to_string(),
-    })?;
-    Ok((sym, positive))
-}
-
-/// An action of a scenario, a symbol of `symbols`.
-pub fn action(item: &Item, symbols: &mut SymbolTable) -> Result<Symbol, Error> {
-    symbols.parse(&item.text).map_err(|e| Error::NotGround {
-        text: item.text.clone(),
-        message: e.to_string(),
-    })
 }

@@ -21,10 +21,10 @@
 //!   agent's beliefs (rule 32), so an unknown fluent stays unknown until an action's
 //!   effect sets it, and the agent plans as if it could be either.
 
-use crate::domain::{Knowledge, fluent_literal};
+use crate::domain::Knowledge;
 use crate::error::{Error, WorldFailure};
 use crate::scenario::Scenario;
-use crate::terms::int;
+use crate::terms::{fluent_literal, int};
 use crate::world::{World, solve_world};
 use aspire_base::{Diagnostic, Diagnostics, Span, StrId, Strings};
 use aspire_program::{SymbolRef, SymbolTable};

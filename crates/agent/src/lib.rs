@@ -54,9 +54,9 @@ pub mod terms;
 pub mod trace;
 pub mod world;
 
-pub use domain::{ReadFile, no_files};
 pub use error::{Error, WorldFailure};
 pub use reasoner::Config;
+pub use scenario::{ReadFile, no_files};
 pub use trace::{Actor, Outcome, StepStats, Trace, TraceStep, Warning};
 
 use aspire_base::{Diagnostics, SourceMap};

@@ -435,6 +435,19 @@ pub fn parse_scenario(
     })
 }
 
+/// How the agent reads a file a scenario names (a domain `.al` file, its sensor model)
+/// as bytes, decoded by the agent so that text that is not UTF-8 is an error at its line
+/// and column: the caller's file system (the CLI passes `std::fs::read`), or [`no_files`].
+pub type ReadFile<'a> = &'a dyn Fn(&Path) -> std::io::Result<Vec<u8>>;
+
+/// A [`ReadFile`] for runs without a file system: every read fails.
+pub fn no_files(path: &Path) -> std::io::Result<Vec<u8>> {
+    Err(std::io::Error::new(
+        std::io::ErrorKind::NotFound,
+        format!("{}: no files to read from", path.display()),
+    ))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -20,8 +20,7 @@
 //! would observe nothing). A rule whose sensed fluent is a variable is checked when it
 //! is evaluated ([`crate::world::World::sense`]).
 
-use crate::domain::ReadFile;
-use crate::scenario::{DomainRef, Scenario, SensorsRef};
+use crate::scenario::{DomainRef, ReadFile, Scenario, SensorsRef};
 use aspire_al::{Domain, PredKind};
 use aspire_base::{Diagnostic, Diagnostics, FileId, SourceMap, Strings};
 use aspire_syntax::ast::{Head, LiteralKind, Program, Sign, StatementKind, TermKind};

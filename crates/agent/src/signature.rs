@@ -22,8 +22,8 @@
 //! sorts and statics, which the translation makes predicates; fluents and actions are
 //! terms inside `holds/2` and `occurs/2`).
 
-use crate::domain::{action, fluent_literal};
 use crate::scenario::{Item, Scenario};
+use crate::terms::{action, fluent_literal};
 use aspire_al::ast::StatementKind as Al;
 use aspire_base::{Diagnostic, Diagnostics, FileId, SourceMap, Strings};
 use aspire_program::SymbolTable;

@@ -4,8 +4,11 @@
 //! [`import`] copies a symbol of one table into another (the same term); [`term_of`]
 //! makes a symbol a syntax tree in a control's names, and [`fact`] a ground fact of
 //! such trees, so that what the agent records reaches a control without being printed
-//! and parsed again; [`binary_at`] reads the atoms `name(X, I)` of a model.
+//! and parsed again; [`binary_at`] reads the atoms `name(X, I)` of a model;
+//! [`fluent_literal`] and [`action`] read a scenario's ground terms into a table.
 
+use crate::error::Error;
+use crate::scenario::Item;
 use aspire_base::{Span, StrId, Strings};
 use aspire_program::{Symbol, SymbolRef, SymbolTable};
 use aspire_syntax::ast::{
@@ -121,6 +124,27 @@ pub fn binary_at(t: &SymbolTable, s: Symbol, name: &str) -> Option<(Symbol, i32)
         } if t.str(n) == name => Some((x, i.as_int()?)),
         _ => None,
     }
+}
+
+/// A fluent literal of a scenario: the fluent (a symbol of `symbols`) and its sign.
+pub fn fluent_literal(item: &Item, symbols: &mut SymbolTable) -> Result<(Symbol, bool), Error> {
+    let (text, positive) = match item.text.strip_prefix('-') {
+        Some(rest) => (rest.trim(), false),
+        None => (item.text.as_str(), true),
+    };
+    let sym = symbols.parse(text).map_err(|e| Error::NotGround {
+        text: item.text.clone(),
+        message: e.to_string(),
+    })?;
+    Ok((sym, positive))
+}
+
+/// An action of a scenario, a symbol of `symbols`.
+pub fn action(item: &Item, symbols: &mut SymbolTable) -> Result<Symbol, Error> {
+    symbols.parse(&item.text).map_err(|e| Error::NotGround {
+        text: item.text.clone(),
+        message: e.to_string(),
+    })
 }
 
 #[cfg(test)]

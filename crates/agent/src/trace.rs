@@ -80,8 +80,8 @@ pub enum Outcome {
     Finished,
     /// The loop reached `max_steps` first.
     OutOfSteps,
-    /// The run stopped on an error (the trace of an [`Error::Stopped`]: the steps played
-    /// before it).
+    /// The run stopped on an error (the trace of an
+    /// [`Error::Stopped`](crate::Error::Stopped): the steps played before it).
     Stopped,
 }
 
