@@ -339,11 +339,9 @@ impl Grounder {
         let atoms_before = self.emitter.atom_count();
 
         // 1. Rewrite and lower; safety.
-        let lowering::Lowered {
-            mut rules,
-            directives,
-            instances,
-        } = self.lower(parts, symbols, diags);
+        let lowered = self.lower(parts, symbols, diags);
+        let (mut rules, directives, instances) =
+            (lowered.rules, lowered.directives, lowered.instances);
         self.report_unsafe(&rules, symbols, diags);
         if diags.error_count() > errors_before {
             return Err(GroundError::Errors(diags.error_count() - errors_before));
