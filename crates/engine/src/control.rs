@@ -113,7 +113,7 @@ pub struct Control {
     /// Index into `loader.loaded` of the first text not yet handed to the grounder.
     added: usize,
     pub(crate) grounder: Grounder,
-    consts_defined: bool,
+    pub(crate) consts_defined: bool,
     /// Every statement grounded so far (all steps); in a [`crate::Cumulative`], all but
     /// the rules, which its live program keeps.
     pub(crate) program: GroundProgram,
@@ -139,6 +139,14 @@ pub struct Control {
     pub(crate) atom_kinds: crate::atom_kinds::AtomKinds,
     /// The number of parts made for atoms that the backend declared by symbol.
     pub(crate) backend_parts: u32,
+    /// The assumptions of the last solve call, and its summary once it has ended (for
+    /// the unsatisfiable core and the statistics).
+    pub(crate) last_call: (
+        Vec<aspire_program::AtomLit>,
+        Option<aspire_solve::SolveSummary>,
+    ),
+    /// The number of solve calls so far.
+    pub(crate) calls: u64,
 }
 
 impl fmt::Debug for Control {
@@ -183,6 +191,8 @@ impl Control {
             lent: false,
             atom_kinds: crate::atom_kinds::AtomKinds::default(),
             backend_parts: 0,
+            last_call: (Vec::new(), None),
+            calls: 0,
         }
     }
 

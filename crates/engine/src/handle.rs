@@ -50,6 +50,7 @@ impl Control {
     /// borrowing form is [`Control::models`].
     pub fn solve_handle(&mut self, assumptions: &[AtomLit]) -> Result<SolveHandle, Error> {
         let solver = self.lend_solver()?;
+        self.begin_call(assumptions);
         Ok(SolveHandle::spawn(solver, assumptions.to_vec()))
     }
 
@@ -59,6 +60,7 @@ impl Control {
         handle.cancel();
         let (solver, summary) = handle.join();
         self.restore_solver(solver);
+        self.last_call.1 = Some(summary.clone());
         summary
     }
 

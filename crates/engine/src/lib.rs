@@ -162,18 +162,25 @@
 //! # More
 //!
 //! [`Control::symbolic_atoms`] lists the ground atoms with their literals;
-//! [`Control::backend`] writes ground rules directly; [`Control::interrupt_handle`]
-//! stops a running search from another thread; [`Cumulative`] is the mode in which
-//! every solve call sees all steps so far.
+//! [`Control::backend`] writes ground rules directly; [`Control::unsat_core`] names
+//! the assumptions that made a call unsatisfiable; [`Control::statistics`] is the
+//! statistics tree; [`Options::set`], [`Options::from_arguments`] and
+//! [`Control::configure`] set the solve options by clingo's names;
+//! [`Control::interrupt_handle`] stops a running search from another thread;
+//! [`Cumulative`] is the mode in which every solve call sees all steps so far. The
+//! crate's `examples/` are runnable programs (`cargo run -p aspire-engine --example
+//! solve_file`).
 
 mod atom_kinds;
 pub mod backend;
+mod configure;
 pub mod control;
 mod cumulative;
 mod handle;
 pub mod loader;
 mod models;
 mod solving;
+mod statistics;
 mod symbolic;
 
 pub use aspire_base::{Diagnostic, Diagnostics, Severity, SourceMap, Span};
@@ -192,4 +199,5 @@ pub use cumulative::{Cumulative, LentSolver};
 pub use handle::{Models, SolveHandle};
 pub use loader::{InputKind, Loaded, Loader};
 pub use models::{ModelView, Select};
+pub use statistics::Statistic;
 pub use symbolic::{SymbolicAtom, SymbolicAtoms};

@@ -89,11 +89,13 @@ impl Control {
         // The solver is moved out for the call so that the callback can read the
         // control (symbols, output table) through `&Control`.
         let mut solver = self.solver.take().expect("sync_solver created the solver");
+        self.begin_call(assumptions);
         let summary = {
             let this: &Control = self;
             solver.solve(assumptions, &mut |m| on_model(this, m))
         };
         self.solver = Some(solver);
+        self.last_call.1 = Some(summary.clone());
         Ok(summary)
     }
 
@@ -106,12 +108,56 @@ impl Control {
     ) -> Result<SolveSummary, Error> {
         self.sync_solver()?;
         let mut solver = self.solver.take().expect("sync_solver created the solver");
+        self.begin_call(assumptions);
         let summary = {
             let this: &Control = self;
             solver.solve_subset_minimal(atoms, assumptions, &mut |m| on_model(this, m))
         };
         self.solver = Some(solver);
+        self.last_call.1 = Some(summary.clone());
         Ok(summary)
+    }
+
+    /// Notes the start of a solve call under `assumptions`.
+    pub(crate) fn begin_call(&mut self, assumptions: &[AtomLit]) {
+        self.calls += 1;
+        self.last_call = (assumptions.to_vec(), None);
+    }
+
+    /// The summary of the last solve call, once it has ended.
+    pub fn last_summary(&self) -> Option<&SolveSummary> {
+        self.last_call.1.as_ref()
+    }
+
+    /// After a solve call that ended unsatisfiable: the assumptions of that call that
+    /// form an unsatisfiable core (clingo's `on_core`), in the order given; empty when
+    /// the program is unsatisfiable without them. `None` while no call has ended, after
+    /// a call with a model, or after an interrupted one.
+    ///
+    /// # Example
+    /// ```
+    /// use aspire_engine::{Control, Options, Satisfiability};
+    /// let mut ctl = Control::new(Options::default());
+    /// ctl.add("base", &[], "{ a; b; c }. :- a, b.").expect("parses");
+    /// ctl.ground().expect("grounds");
+    /// let lit = |ctl: &mut Control, name: &str| {
+    ///     let s = ctl.symbols_mut().constant_str(name, false);
+    ///     ctl.atom_of(s).expect("an atom").pos()
+    /// };
+    /// let (a, b, c) = (lit(&mut ctl, "a"), lit(&mut ctl, "b"), lit(&mut ctl, "c"));
+    /// let summary = ctl.solve(&[c, a, b], &mut |_, _| true).expect("solves");
+    /// assert_eq!(summary.result, Satisfiability::Unsat);
+    /// assert_eq!(ctl.unsat_core(), Some(vec![a, b]));
+    /// ctl.solve(&[c], &mut |_, _| true).expect("solves");
+    /// assert_eq!(ctl.unsat_core(), None); // c alone has a model
+    /// ```
+    pub fn unsat_core(&self) -> Option<Vec<AtomLit>> {
+        let (assumptions, summary) = &self.last_call;
+        let summary = summary.as_ref()?;
+        if summary.result != aspire_solve::Satisfiability::Unsat || summary.interrupted {
+            return None;
+        }
+        Some(self.solver.as_ref()?.failed_assumptions(assumptions))
     }
 
     /// The solver's interrupt flag: setting it makes a running solve call stop with the

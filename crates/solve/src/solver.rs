@@ -423,3 +423,38 @@ impl Solver {
         self.subset_minimal(atoms, &lits, on_model)
     }
 }
+
+impl Solver {
+    /// After a solve call under `assumptions` that found no model: the assumptions of an
+    /// unsatisfiable core, in the order given (clingo's `on_core`). The core is the
+    /// search's failed assumptions (MiniSat's final conflict analysis) mapped back to
+    /// atoms: solving under it alone is unsatisfiable too. It is empty when the program
+    /// is unsatisfiable without assumptions, and meaningless after a call that found a
+    /// model (the caller checks the summary first).
+    ///
+    /// # Example
+    /// ```
+    /// use aspire_program::GroundProgram;
+    /// use aspire_solve::{Satisfiability, SolveConfig, Solver};
+    /// // {a; b; c}. :- a, b.
+    /// let mut p = GroundProgram::new();
+    /// let (a, b, c) = (p.new_atom(), p.new_atom(), p.new_atom());
+    /// p.add_choice(vec![a, b, c], vec![]);
+    /// p.add_constraint(vec![a.pos(), b.pos()]);
+    /// let mut solver = Solver::new(&p, &SolveConfig::default()).expect("valid");
+    /// let assumptions = [c.pos(), a.pos(), b.pos()];
+    /// let summary = solver.solve(&assumptions, &mut |_| true);
+    /// assert_eq!(summary.result, Satisfiability::Unsat);
+    /// assert_eq!(solver.failed_assumptions(&assumptions), [a.pos(), b.pos()]);
+    /// ```
+    pub fn failed_assumptions(&self, assumptions: &[AtomLit]) -> Vec<AtomLit> {
+        let failed = self.sat.failed_assumptions();
+        assumptions
+            .iter()
+            .copied()
+            .filter(|&l| {
+                (l.atom().get() as usize) < self.atom_lit.len() && failed.contains(&self.lit(l))
+            })
+            .collect()
+    }
+}
