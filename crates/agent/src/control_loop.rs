@@ -291,7 +291,7 @@ fn observed_at(history: &History, k: u32) -> Vec<(String, bool)> {
 }
 
 /// The name `N` of `start(N)`.
-fn started_activity(history: &History, action: Symbol) -> Option<u32> {
+pub(crate) fn started_activity(history: &History, action: Symbol) -> Option<u32> {
     let t = history.symbols();
     match t.get(action) {
         SymbolRef::Fun {

@@ -64,6 +64,9 @@ pub enum Error {
     },
     /// The mind does not split into parts (the agent reasons one-shot then).
     Unsplittable(String),
+    /// A stepped agent ([`crate::stepper::Agent`]) was asked for something out of
+    /// order, or given a name its domain does not have; its state is unchanged.
+    Usage(String),
     /// A run that started stopped at `step` on `error`; `trace` has the steps played
     /// before it.
     Stopped {
@@ -167,6 +170,7 @@ impl fmt::Display for Error {
                 write!(f, "'{text}' is not a ground term: {message}")
             }
             Error::Unsplittable(why) => f.write_str(why),
+            Error::Usage(why) => f.write_str(why),
             Error::Stopped { step, error, .. } => write!(f, "step {step}: {error}"),
         }
     }

@@ -18,6 +18,9 @@
 //!     call), by [`one_shot`] (the whole program grounded at every step) or
 //!     [`incremental`] (one engine session per run, each step grounding what is new;
 //!     the default);
+//! - [`stepper`]: the same loop with the world taken out — an [`stepper::Agent`] that
+//!   its caller (a robot's control node) feeds observations and asks for the next
+//!   action;
 //! - [`trace`]: the trace (each step's actions, observations, diagnosis, beliefs and
 //!   measurements), readable and as JSON lines;
 //! - [`terms`]: ground terms across the symbol tables of the run, the world and the
@@ -50,6 +53,7 @@ pub mod reasoner;
 pub mod scenario;
 pub mod sensors;
 pub mod signature;
+pub mod stepper;
 pub mod terms;
 pub mod trace;
 pub mod world;
