@@ -9,7 +9,8 @@ for the common part of the API: ``Control`` (``add``, ``ground``, ``solve`` with
 What aspire does not have (propagators, theory atoms, ``@``-functions calling Python,
 ``async_`` solving) raises a ``RuntimeError`` that names it.
 
-``aspire.agent`` runs the intentional agent's scenarios.
+``aspire.agent`` runs the intentional agent's scenarios, and steps an agent that a
+program feeds observations (``aspire.agent.Agent``).
 """
 
 from ._support import MessageCode, ModelType, SymbolType, TruthValue

@@ -13,7 +13,8 @@
 //! - `control`: `Control`, the engine's control in a lock;
 //! - `solving`: solve calls, models and handles;
 //! - `atoms`, `backend`, `config`, `stats`: the rest of `Control`'s surface;
-//! - `agent`: the intentional agent's scenario runs.
+//! - `agent`: the intentional agent's scenario runs; `stepped`: the agent stepped by
+//!   a Python program.
 
 mod agent;
 mod atoms;
@@ -22,6 +23,7 @@ mod config;
 mod control;
 mod solving;
 mod stats;
+mod stepped;
 mod symbol;
 
 use pyo3::prelude::*;
@@ -88,5 +90,6 @@ fn _aspire(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<backend::Backend>()?;
     m.add_function(wrap_pyfunction!(version, m)?)?;
     agent::register(m)?;
+    stepped::register(m)?;
     Ok(())
 }
