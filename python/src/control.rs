@@ -330,8 +330,8 @@ impl Control {
         if on_unsat.is_some() {
             return unsupported("on_unsat=..., lower bounds of optimisation");
         }
-        if on_core.is_some() {
-            return unsupported("on_core=..., unsatisfiable cores");
+        if on_core.is_some() && yield_ {
+            return unsupported("on_core=... with yield_=True");
         }
         if on_statistics.is_some() {
             return unsupported("on_statistics=..., user statistics");
@@ -363,6 +363,22 @@ impl Control {
         let result =
             solving::solve_with_callback(py, &ctl, solver, &lits, on_model.as_ref(), numbering);
         let summary = result?;
+        // clingo calls `on_core` with the failed assumptions of an unsatisfiable call,
+        // as program literals.
+        if let Some(f) = on_core
+            && summary.result == aspire_engine::Satisfiability::Unsat
+            && !summary.interrupted
+        {
+            let core: Vec<i32> = match this.lock().ctl.solver() {
+                Some(s) => s
+                    .failed_assumptions(&lits)
+                    .iter()
+                    .map(|l| l.to_aspif())
+                    .collect(),
+                None => Vec::new(),
+            };
+            f.call1(py, (core,))?;
+        }
         let r = SolveResult::of(&summary);
         if let Some(f) = on_finish {
             f.call1(py, (r.clone(),))?;

@@ -178,6 +178,22 @@ def test_assumptions(clingo):
     assert len(models(ctl)) == 8
 
 
+def test_on_core_names_failed_assumptions(clingo):
+    ctl = clingo.Control()
+    ctl.add("base", [], "{ a; b; c }. :- a, b.")
+    ctl.ground([("base", [])])
+    lit = {n: ctl.symbolic_atoms[clingo.Function(n)].literal for n in "abc"}
+    cores = []
+    assumptions = [lit["c"], lit["a"], lit["b"]]
+    assert ctl.solve(assumptions=assumptions, on_core=cores.append).unsatisfiable
+    assert len(cores) == 1 and set(cores[0]) <= set(assumptions)
+    # The core alone is unsatisfiable; a satisfiable call reports no core.
+    assert ctl.solve(assumptions=cores[0]).unsatisfiable
+    assert {lit["a"], lit["b"]} <= set(cores[0])
+    assert ctl.solve(assumptions=[lit["c"]], on_core=cores.append).satisfiable
+    assert len(cores) == 1
+
+
 def test_externals(clingo):
     ctl = clingo.Control(["0"])
     ctl.add("#external e(1..2). p(X) :- e(X).")
@@ -401,8 +417,8 @@ def test_unsupported_features_name_themselves(clingo):
         ctl.theory_atoms
     with pytest.raises(RuntimeError, match="theory"):
         ctl.solve(on_model=lambda m: m.symbols(theory=True))
-    with pytest.raises(RuntimeError, match="cores"):
-        ctl.solve(on_core=print)
+    with pytest.raises(RuntimeError, match="on_core"):
+        ctl.solve(on_core=print, yield_=True)
     with pytest.raises(RuntimeError, match="aspire does not have"):
         ctl.configuration.solve.parallel_mode = "2"
     with pytest.raises(RuntimeError, match="script"):
