@@ -153,7 +153,7 @@ impl Agent {
     ) -> Result<Agent, Error> {
         let knowledge = match domain::compile(scenario, sources, read) {
             Ok(k) => k,
-            Err(d) => return Err(Error::Input(Box::new((std::mem::take(sources), d)))),
+            Err(d) => return Err(Error::Input(Box::new((sources.clone(), d)))),
         };
         let mut agent = Agent::new(knowledge, scenario.max_len, config);
         for t in &scenario.told {
