@@ -57,7 +57,7 @@ fuzz_target!(|data: &[u8]| {
     for (i, (a, b)) in first.steps.iter().zip(&second.steps).enumerate() {
         assert!(b == a, "step {i} changed in the round trip:\n{text}");
         assert!(
-            a.atom_count as usize <= data.len().max(1),
+            a.atom_count as usize <= data.len().max(1 << 20),
             "step {i}: {} atoms from {} bytes",
             a.atom_count,
             data.len()

@@ -6,25 +6,33 @@
 //! would allocate for two billion atoms (clasp allocates for them as well, up to its
 //! limit of 2^28 atoms, and beyond reports `Id out of range`).
 //!
-//! So when the largest atom of an input is larger than the input is long, the reader
-//! renumbers the atoms of all its steps by rank: the i-th smallest atom that occurs
-//! becomes atom i. Ranking keeps the order of atoms, so the program is the same up to
-//! the names of its atoms (which aspif does not show: models are printed through the
-//! output statements), and what the solver allocates is bounded by the length of the
-//! input. Across the steps of an incremental input the ranking is one, so an atom keeps
-//! its meaning from step to step, and each step's `atom_count` is the largest renamed
-//! atom of that step or an earlier one, as the reader's invariant says. An input whose
-//! atoms are no larger than its length (every program the writer produces, since each
-//! atom it mentions takes at least two bytes) is left exactly as it is.
+//! So when the largest atom of an input is above 2^20 and not every smaller atom
+//! occurs, the reader renumbers the atoms of all its steps by rank: the i-th smallest
+//! atom that occurs becomes atom i. Ranking keeps the order of atoms, so the program is
+//! the same up to the names of its atoms (which aspif does not show: models are printed
+//! through the output statements), and what the solver allocates is bounded by 2^20 or
+//! the number of atoms the input names, whichever is larger. Across the steps of an
+//! incremental input the ranking is one, so an atom keeps its meaning from step to
+//! step, and each step's `atom_count` is the largest renamed atom of that step or an
+//! earlier one, as the reader's invariant says.
+//!
+//! The decision depends on the program alone, not on how its text is laid out, and a
+//! renumbered program is dense: so writing what was read and reading it again gives
+//! the same program (the fuzz target checks it). A bound on the input's length would
+//! not do: padding a file with blanks would change its atom numbers.
 
 use crate::atom::{Atom, AtomLit, WeightedLit};
 use crate::program::GroundProgram;
 use crate::rule::Body;
 
-/// Renumbers the atoms of `steps` by rank if the largest is larger than `input_len`.
-pub(super) fn densify(steps: &mut [GroundProgram], input_len: usize) {
+/// Atoms up to this number are kept as they are, dense or not.
+const KEPT: u32 = 1 << 20;
+
+/// Renumbers the atoms of `steps` by rank if the largest is above [`KEPT`] and some
+/// smaller atom does not occur.
+pub(super) fn densify(steps: &mut [GroundProgram]) {
     let largest = steps.iter().map(|p| p.atom_count).max().unwrap_or(0);
-    if largest as usize <= input_len {
+    if largest <= KEPT {
         return;
     }
     let mut atoms = Vec::new();
@@ -35,6 +43,9 @@ pub(super) fn densify(steps: &mut [GroundProgram], input_len: usize) {
     }
     atoms.sort_unstable();
     atoms.dedup();
+    if atoms.len() == largest as usize {
+        return;
+    }
     let rank = |a: Atom| -> Atom {
         let i = atoms.binary_search(&a).expect("every atom was collected");
         Atom::new(i as u32 + 1)

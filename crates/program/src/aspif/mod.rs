@@ -29,9 +29,10 @@
 //! and whose symbol is a constant or function names atom `a` (this is how clasp prints
 //! models); the first such name of an atom goes into [`GroundProgram::atom_names`](crate::GroundProgram::atom_names).
 //!
-//! Atoms need not be dense in aspif; an input whose largest atom is larger than the
-//! input is long has its atoms renumbered by rank (`dense.rs`), so that a 30-byte file
-//! naming atom 2147483647 does not make the solver allocate for two billion atoms.
+//! Atoms need not be dense in aspif; an input whose largest atom is above 2^20 and
+//! that leaves some smaller atom out has its atoms renumbered by rank (`dense.rs`), so
+//! that a 30-byte file naming atom 2147483647 does not make the solver allocate for two
+//! billion atoms.
 //!
 //! The [`write`] side writes exactly the statements of each [`GroundProgram`](crate::GroundProgram) (atom names
 //! are not a statement: only the output table is written), in the order rules,

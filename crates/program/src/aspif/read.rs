@@ -64,7 +64,7 @@ pub fn read(input: &[u8], symbols: &mut SymbolTable) -> Result<Aspif, AspifError
         atom_count: 0,
     };
     let mut aspif = r.read_all()?;
-    super::dense::densify(&mut aspif.steps, input.len());
+    super::dense::densify(&mut aspif.steps);
     Ok(aspif)
 }
 

@@ -302,3 +302,25 @@ fn a_zero_weight_literal_names_no_atom() {
         .steps[0];
     assert_eq!(p.atom_count, 2);
 }
+
+/// Whether atoms are renumbered depends on the program, not on its layout: padding
+/// found by the fuzz target once made the written text (shorter than the input) read
+/// back with other atom numbers.
+#[test]
+fn renumbering_ignores_the_layout() {
+    let mut t = SymbolTable::new();
+    let padded = b"asp 1 0 0\n2 \r4  00 \n5 44  00 \n2 4 00\n2 \r4  00\n  00\n";
+    let f = read(&padded[..], &mut t).unwrap();
+    assert_eq!(f.steps[0].externals[0].atom, Atom::new(44));
+    let text = to_string(&f.steps, &t).unwrap();
+    let g = read_str(&text, &mut t).unwrap();
+    assert_eq!(g.steps, f.steps);
+    // Above the bound, a sparse program is renumbered whatever its layout.
+    let big = 1u32 << 21;
+    let text = format!("asp 1 0 0\n1 0 1 1 0 0\n1 0 1 {big} 0 0\n0\n");
+    let padded = text.replace(' ', "      ");
+    for input in [&text, &padded] {
+        let f = read_str(input, &mut t).unwrap();
+        assert_eq!(f.steps[0].atom_count, 2);
+    }
+}
