@@ -30,6 +30,7 @@ use crate::reasoner::{Config, Reasoner};
 use crate::scenario::Scenario;
 use crate::terms;
 use crate::trace::{Actor, Outcome, Trace, TraceStep};
+use crate::triggers::Triggers;
 use crate::world::{Transition, World};
 use aspire_program::{Symbol, SymbolRef};
 
@@ -63,6 +64,7 @@ pub fn run_with(
         })
         .collect::<Result<_, Error>>()?;
     let mut world = World::new(knowledge, holds)?;
+    let mut triggers = Triggers::new(scenario, knowledge);
     let mut steps = Vec::new();
     let mut at = 0;
     let played = play(
@@ -70,6 +72,7 @@ pub fn run_with(
         knowledge,
         &mut *reasoner,
         &mut world,
+        &mut triggers,
         &mut history,
         &mut steps,
         &mut at,
@@ -112,11 +115,16 @@ pub fn run_with(
 
 /// Steps 0 to the end: sets `at` to the step being played, pushes each step played to
 /// `steps`, and returns how the run ended.
+#[expect(
+    clippy::too_many_arguments,
+    reason = "the loop's state, borrowed piece by piece so that run_with keeps the trace of a run that stops"
+)]
 fn play(
     scenario: &Scenario,
     knowledge: &Knowledge,
     reasoner: &mut dyn Reasoner,
     world: &mut World<'_>,
+    triggers: &mut Triggers<'_>,
     history: &mut History,
     steps: &mut Vec<TraceStep>,
     at: &mut u32,
@@ -149,7 +157,9 @@ fn play(
     let events = events_at(0, history)?;
     let mut actions = vec![history.text(select)];
     actions.extend(events.iter().cloned());
-    let (events, impossible_events) = split_events(events, &world.step(&actions)?);
+    let (t, fired) = triggers.step(world, actions, None)?;
+    let (mut events, impossible_events) = split_events(events, &t);
+    events.extend(fired);
     steps.push(TraceStep {
         step: 0,
         actor: Actor::Controller,
@@ -179,7 +189,9 @@ fn play(
             history.happened(a, true, k);
             let mut actions = vec![history.text(a)];
             actions.extend(events.iter().cloned());
-            let (events, impossible_events) = split_events(events, &world.step(&actions)?);
+            let (t, fired) = triggers.step(world, actions, None)?;
+            let (mut events, impossible_events) = split_events(events, &t);
+            events.extend(fired);
             steps.push(TraceStep {
                 step: k,
                 actor: Actor::Controller,
@@ -233,9 +245,10 @@ fn play(
         }
         let mut actions = vec![step.action.clone()];
         actions.extend(events.iter().cloned());
-        let t = world.step(&actions)?;
+        let (t, fired) = triggers.step(world, actions, Some(&step.action))?;
         step.happened = t.happened[0];
         (step.events, step.impossible_events) = split_events(events, &t);
+        step.events.extend(fired);
         history.happened(action, step.happened, k);
         if let Some(name) = started_activity(history, action) {
             history.activities.push(Activity {

@@ -25,7 +25,7 @@ use crate::{sensors, signature};
 use aspire_base::{Diagnostics, SourceMap};
 use aspire_program::SymbolTable;
 use aspire_syntax::ast::Program;
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 
 /// The compiled knowledge of one scenario.
 #[derive(Clone, Debug)]
@@ -50,6 +50,9 @@ pub struct Knowledge {
     pub exogenous_actions: BTreeSet<String>,
     /// Every mental exogenous action (`select(my_goal)`, `abandon(my_goal)`).
     pub mental_exogenous_actions: BTreeSet<String>,
+    /// The sorts of the physical domain, by name, with their elements printed (what
+    /// trigger conditions range over, `#book(B)`).
+    pub sorts: BTreeMap<String, Vec<String>>,
     /// The warnings of the compilation and its checks.
     pub warnings: Diagnostics,
 }
@@ -134,6 +137,15 @@ pub fn compile(
     let defined_fluents = texts(&physical, strings, "physical_defined_fluent");
     let agent_actions = texts(&physical, strings, "physical_agent_action");
     let exogenous_actions = texts(&physical, strings, "physical_exogenous_action");
+    let sorts: BTreeMap<String, Vec<String>> = physical
+        .sorts
+        .iter()
+        .map(|(id, sort)| {
+            let elements = physical.instances(id).unwrap_or_default();
+            let elements = elements.iter().map(|x| x.to_text(strings)).collect();
+            (strings.resolve(sort.name).to_string(), elements)
+        })
+        .collect();
     let names = signature::Names {
         inertial: &fluents,
         defined: &defined_fluents,
@@ -186,10 +198,7 @@ pub fn compile(
             &mut diags,
         );
     }
-    if diags.has_errors() {
-        return Err(diags);
-    }
-    Ok(Knowledge {
+    let mut knowledge = Knowledge {
         mind,
         mind_symbols,
         aia_start,
@@ -200,8 +209,15 @@ pub fn compile(
         agent_actions,
         exogenous_actions,
         mental_exogenous_actions,
-        warnings: diags,
-    })
+        sorts,
+        warnings: Diagnostics::default(),
+    };
+    crate::triggers::check(scenario, &knowledge, &mut diags);
+    if diags.has_errors() {
+        return Err(diags);
+    }
+    knowledge.warnings = diags;
+    Ok(knowledge)
 }
 
 /// `my_goal if f1, …, fn.` for the scenario's goal fluents.

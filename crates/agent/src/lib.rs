@@ -12,6 +12,9 @@
 //! - [`control_loop`]: observe, interpret, intend, attempt, record, until `finish`,
 //!   with
 //!   - [`world`]: the world simulator, its transitions computed by the engine;
+//!   - [`triggers`]: exogenous events that happen when a [`condition`] on the
+//!     world's state and the agent's attempted action holds, drawn from a seeded
+//!     [`rng`];
 //!   - [`history`]: `obs`, `hpd`, `attempt` and the recorded activities, as symbols,
 //!     handed to the reasoner as ground facts;
 //!   - [`reasoner`]: one reasoning step (diagnosis and intended action in one optimal
@@ -41,6 +44,7 @@
 //! ]);
 //! ```
 
+pub mod condition;
 pub mod control_loop;
 pub mod corridor;
 pub mod domain;
@@ -50,12 +54,14 @@ pub mod incremental;
 pub mod initial;
 pub mod one_shot;
 pub mod reasoner;
+pub mod rng;
 pub mod scenario;
 pub mod sensors;
 pub mod signature;
 pub mod stepper;
 pub mod terms;
 pub mod trace;
+pub mod triggers;
 pub mod world;
 
 pub use error::{Error, WorldFailure};

@@ -30,6 +30,14 @@
 //! action = "abandon(my_goal)"
 //! ```
 //!
+//! An `[[event]]` may say `when = "<condition>"` (or a list of alternatives) instead of
+//! `step`: it happens once, at the first step whose state and attempted action satisfy
+//! the condition ([`crate::condition`], [`crate::triggers`]), with `chance` (default 1),
+//! `pick = "first"|"random"` among its candidate actions and `spares_agent` (default
+//! false). `seed` (default 0) seeds those draws; `controller = "ati"|"tp"` (default
+//! `"ati"`) chooses who acts: the intentional agent or the traditional planner
+//! ([`crate::tp`]).
+//!
 //! This module only reads the file: it checks the TOML, the field names and types, the
 //! ranges of numbers and the steps of the script, and keeps the span of every string so
 //! that the later check against the domain (unknown fluent, action or sort) can point at
@@ -39,8 +47,10 @@
 //! the Theory of Intentions rules out a physical exogenous action concurrent with the
 //! controller's (rule 30, `impossible PEA, MEA`): the mind could never explain such an
 //! event. So an `[[event]]` at step 0 or at a request's step is an error here, rather than
-//! an event the world applies and the agent cannot account for.
+//! an event the world applies and the agent cannot account for; a triggered event never
+//! fires at those steps.
 
+use crate::triggers::Trigger;
 use aspire_base::{Diagnostic, Diagnostics, FileId, SourceMap, Span};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
@@ -151,6 +161,41 @@ pub struct Scenario {
     pub reports: Vec<Report>,
     /// `[[request]]`s, in file order.
     pub requests: Vec<Request>,
+    /// The `[[event]]`s with `when`, in file order.
+    pub triggers: Vec<Trigger>,
+    /// `seed`: seeds the triggers' draws [default 0].
+    pub seed: u64,
+    /// `controller`: who acts [default the intentional agent].
+    pub controller: Controller,
+}
+
+/// Who acts in a run.
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub enum Controller {
+    /// The intentional agent (AIA with the Theory of Intentions): `"ati"`.
+    #[default]
+    Ati,
+    /// The traditional planner: `"tp"`.
+    Tp,
+}
+
+impl Controller {
+    /// The controller named `name` (`ati`, `tp`).
+    pub fn from_name(name: &str) -> Option<Controller> {
+        match name {
+            "ati" => Some(Controller::Ati),
+            "tp" => Some(Controller::Tp),
+            _ => None,
+        }
+    }
+
+    /// The controller's name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Controller::Ati => "ati",
+            Controller::Tp => "tp",
+        }
+    }
 }
 
 #[derive(Deserialize)]
@@ -169,6 +214,8 @@ struct RawScenario {
     report: Vec<RawReport>,
     #[serde(default)]
     request: Vec<RawRequest>,
+    seed: Option<Spanned<i64>>,
+    controller: Option<Spanned<String>>,
 }
 
 #[derive(Deserialize)]
@@ -189,8 +236,12 @@ struct RawAgent {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawEvent {
-    step: Spanned<i64>,
+    step: Option<Spanned<i64>>,
+    when: Option<Spanned<crate::triggers::RawWhen>>,
     action: Spanned<String>,
+    chance: Option<Spanned<f64>>,
+    pick: Option<Spanned<String>>,
+    spares_agent: Option<bool>,
 }
 
 #[derive(Deserialize)]
@@ -221,7 +272,7 @@ fn span_of<T>(file: FileId, s: &Spanned<T>) -> Span {
 }
 
 /// The span of a string's contents: TOML spans include the quotes.
-fn inner_span(file: FileId, s: &Spanned<String>) -> Span {
+pub(crate) fn inner_span(file: FileId, s: &Spanned<String>) -> Span {
     let r = s.span();
     if r.end >= r.start + 2 {
         Span::new(file, r.start as u32 + 1, r.end as u32 - 1)
@@ -230,7 +281,7 @@ fn inner_span(file: FileId, s: &Spanned<String>) -> Span {
     }
 }
 
-fn item(file: FileId, s: &Spanned<String>) -> Item {
+pub(crate) fn item(file: FileId, s: &Spanned<String>) -> Item {
     Item {
         text: s.get_ref().trim().to_string(),
         span: inner_span(file, s),
@@ -357,12 +408,61 @@ pub fn parse_scenario(
         }
     };
     let mut events = Vec::new();
+    let mut triggers = Vec::new();
     for e in &raw.event {
-        events.push(Event {
-            step: step(&e.step, diags),
-            action: item(file, &e.action),
-        });
+        match (&e.step, &e.when) {
+            (Some(s), None) => {
+                crate::triggers::only_with_when(
+                    file,
+                    e.chance.as_ref(),
+                    e.pick.as_ref(),
+                    e.spares_agent,
+                    span_of(file, s),
+                    diags,
+                );
+                events.push(Event {
+                    step: step(s, diags),
+                    action: item(file, &e.action),
+                });
+            }
+            (None, Some(w)) => {
+                let when = crate::triggers::when_items(file, w);
+                let options = crate::triggers::Options {
+                    chance: e.chance.as_ref().map(|c| (*c.get_ref(), span_of(file, c))),
+                    pick: e
+                        .pick
+                        .as_ref()
+                        .map(|p| (p.get_ref().clone(), inner_span(file, p))),
+                    spares_agent: e.spares_agent.unwrap_or(false),
+                };
+                if let Some(t) =
+                    Trigger::parse(when, item(file, &e.action), options, sources, diags)
+                {
+                    triggers.push(t);
+                }
+            }
+            _ => diags.error(
+                span_of(file, &e.action),
+                "an [[event]] needs exactly one of `step` and `when`",
+            ),
+        }
     }
+    let seed = raw.seed.as_ref().map_or(0, |v| {
+        bounded(file, v, "seed", 0, i64::from(u32::MAX), diags) as u64
+    });
+    let controller = match &raw.controller {
+        None => Controller::default(),
+        Some(c) => Controller::from_name(c.get_ref()).unwrap_or_else(|| {
+            diags.error(
+                inner_span(file, c),
+                format!(
+                    "unknown controller '{}': use \"ati\" or \"tp\"",
+                    c.get_ref()
+                ),
+            );
+            Controller::default()
+        }),
+    };
     let mut reports = Vec::new();
     for r in &raw.report {
         reports.push(Report {
@@ -385,7 +485,14 @@ pub fn parse_scenario(
             action: item(file, &r.action),
         });
     }
-    for (e, raw_event) in events.iter().zip(&raw.event) {
+    // The events with a step, beside their steps as written (`events` keeps them in
+    // file order, without the triggered ones).
+    let scripted = raw
+        .event
+        .iter()
+        .filter(|e| e.when.is_none())
+        .filter_map(|e| e.step.as_ref());
+    for (e, raw_step) in events.iter().zip(scripted) {
         let controller = if e.step == BAD_STEP {
             None
         } else if e.step == 0 {
@@ -398,7 +505,7 @@ pub fn parse_scenario(
         };
         if let Some(action) = controller {
             diags.error(
-                span_of(file, &raw_event.step),
+                span_of(file, raw_step),
                 format!(
                     "an [[event]] cannot be at step {}: the controller's {action} is at that step, and the Theory of Intentions rules out a physical exogenous action concurrent with the controller's (rule 30, `impossible PEA, MEA`), so the agent could never explain it; move the event to another step",
                     e.step
@@ -432,6 +539,9 @@ pub fn parse_scenario(
         events,
         reports,
         requests,
+        triggers,
+        seed,
+        controller,
     })
 }
 

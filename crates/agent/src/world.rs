@@ -140,15 +140,7 @@ impl<'k> World<'k> {
         let impossible: BTreeSet<String> = if physical.is_empty() {
             BTreeSet::new()
         } else {
-            let (ctl, model) = self.solve(&base)?;
-            let model = model.ok_or(Error::World(WorldFailure::State))?;
-            let t = ctl.symbols();
-            model
-                .iter()
-                .filter_map(|&s| binary_at(t, s, "impossible"))
-                .filter(|(_, i)| *i == 0)
-                .map(|(a, _)| t.to_string(a))
-                .collect()
+            self.impossible()?
         };
         let mut happened: Vec<bool> = actions
             .iter()
@@ -192,6 +184,21 @@ impl<'k> World<'k> {
         }
         self.state = next;
         Ok(Transition { happened })
+    }
+
+    /// The physical actions (the agent's and exogenous) whose executability conditions
+    /// fail in the current state, printed.
+    pub fn impossible(&self) -> Result<BTreeSet<String>, Error> {
+        let base = self.state_facts() + "step(0..1).\n";
+        let (ctl, model) = self.solve(&base)?;
+        let model = model.ok_or(Error::World(WorldFailure::State))?;
+        let t = ctl.symbols();
+        Ok(model
+            .iter()
+            .filter_map(|&s| binary_at(t, s, "impossible"))
+            .filter(|(_, i)| *i == 0)
+            .map(|(a, _)| t.to_string(a))
+            .collect())
     }
 
     /// The world's program over the current state (`base`) with the actions that

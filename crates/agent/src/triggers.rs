@@ -1,0 +1,355 @@
+//! Triggered events: exogenous actions that happen when the world's state and the
+//! agent's attempted action satisfy a condition, once per run.
+//!
+//! At every step at which the agent acts, each trigger that has not happened yet
+//! computes its candidates: its action under every binding of its condition
+//! ([`crate::condition`]) on the true state and the agent's attempted action, kept only
+//! if the world can execute it in the state (an
+//! impossible action would not happen anyway, and "the first book not in the library"
+//! means the first one that can be moved there). Then
+//!
+//! - with `chance` below 1, a draw decides whether the trigger acts at this step;
+//! - `pick = "first"` takes the candidates in printed order, `pick = "random"` in an
+//!   order drawn uniformly;
+//! - with `spares_agent`, a candidate whose effects would make the agent's attempted
+//!   action fail (the world lets exogenous actions win a clash, `crate::world`) is
+//!   passed over: the event disturbs the world, not the robot's hand. The world is
+//!   stepped on a copy to find out.
+//!
+//! The first candidate left happens with the step's other actions. No trigger fires at a
+//! step of the controller (`select`, `abandon`): the Theory of Intentions rules out an
+//! exogenous action concurrent with the controller's (rule 30), so the agent could never
+//! explain it, and a scripted event at such a step is an error (`crate::scenario`). A trigger is spent
+//! once its action has happened; one whose candidates are all passed over, or whose
+//! draw fails, stays armed for the next step. The draws come from one stream per run,
+//! seeded by the scenario's `seed` ([`crate::rng`]), consumed in the order of the
+//! triggers in the file: a run is deterministic, and two controllers given the same
+//! seed see the same stream (although they may reach the triggers at other steps).
+
+use crate::condition::{self, Condition, Pattern, Situation, Value, Vocabulary};
+use crate::domain::Knowledge;
+use crate::error::Error;
+use crate::rng::Rng;
+use crate::scenario::{Item, Scenario, inner_span, item};
+use crate::world::World;
+use aspire_base::{Diagnostics, FileId, SourceMap, Span};
+use serde::de::{self, Deserializer, SeqAccess, Visitor};
+use std::fmt;
+use toml::Spanned;
+
+/// How a trigger picks among its candidates.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Pick {
+    /// The first in printed order.
+    First,
+    /// In an order drawn uniformly.
+    Random,
+}
+
+/// An `[[event]]` with `when`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Trigger {
+    /// The condition's alternatives as written.
+    pub when: Vec<Item>,
+    /// The condition.
+    pub condition: Condition,
+    /// The action as written.
+    pub action: Item,
+    /// The action's pattern.
+    pub template: Pattern,
+    /// The probability of acting at a step where it could, in parts per million.
+    pub chance_ppm: u32,
+    /// How it picks among its candidates.
+    pub pick: Pick,
+    /// Whether it passes over candidates that would make the agent's action fail.
+    pub spares_agent: bool,
+}
+
+/// The optional fields of a triggered event, as read.
+#[derive(Clone, Debug, Default)]
+pub struct Options {
+    /// `chance` and its span.
+    pub chance: Option<(f64, Span)>,
+    /// `pick` and its span.
+    pub pick: Option<(String, Span)>,
+    /// `spares_agent`.
+    pub spares_agent: bool,
+}
+
+impl Trigger {
+    /// Reads a triggered event; errors go to `diags`.
+    pub fn parse(
+        when: Vec<Item>,
+        action: Item,
+        options: Options,
+        sources: &SourceMap,
+        diags: &mut Diagnostics,
+    ) -> Option<Trigger> {
+        let chance_ppm = match options.chance {
+            None => 1_000_000,
+            Some((c, _)) if (0.0..=1.0).contains(&c) => (c * 1e6).round() as u32,
+            Some((c, span)) => {
+                diags.error(span, format!("chance must be in 0..=1, not {c}"));
+                1_000_000
+            }
+        };
+        let pick = match options.pick {
+            None => Pick::First,
+            Some((p, _)) if p == "first" => Pick::First,
+            Some((p, _)) if p == "random" => Pick::Random,
+            Some((p, span)) => {
+                diags.error(
+                    span,
+                    format!("unknown pick '{p}': use \"first\" or \"random\""),
+                );
+                Pick::First
+            }
+        };
+        if when.is_empty() {
+            diags.error(action.span, "`when` must name at least one condition");
+            return None;
+        }
+        let condition = condition::parse_condition(&when, sources, diags);
+        let template = condition::parse_template(&action, sources, diags);
+        Some(Trigger {
+            when,
+            condition: condition?,
+            action,
+            template: template?,
+            chance_ppm,
+            pick,
+            spares_agent: options.spares_agent,
+        })
+    }
+}
+
+/// `chance`, `pick` and `spares_agent` belong to triggered events only.
+pub fn only_with_when(
+    file: FileId,
+    chance: Option<&Spanned<f64>>,
+    pick: Option<&Spanned<String>>,
+    spares_agent: Option<bool>,
+    step: Span,
+    diags: &mut Diagnostics,
+) {
+    let span = |r: std::ops::Range<usize>| Span::new(file, r.start as u32, r.end as u32);
+    if let Some(c) = chance {
+        diags.error(
+            span(c.span()),
+            "`chance` is for an event with `when`, not `step`",
+        );
+    }
+    if let Some(p) = pick {
+        diags.error(
+            span(p.span()),
+            "`pick` is for an event with `when`, not `step`",
+        );
+    }
+    if spares_agent.is_some() {
+        diags.error(
+            step,
+            "`spares_agent` is for an event with `when`, not `step`",
+        );
+    }
+}
+
+/// A `when` as read: one string or a list of alternatives.
+#[derive(Debug)]
+pub enum RawWhen {
+    /// `when = "…"`.
+    One(String),
+    /// `when = ["…", "…"]`.
+    Many(Vec<Spanned<String>>),
+}
+
+impl<'de> serde::Deserialize<'de> for RawWhen {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<RawWhen, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = RawWhen;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a condition (a string) or a list of conditions")
+            }
+            fn visit_str<E: de::Error>(self, s: &str) -> Result<RawWhen, E> {
+                Ok(RawWhen::One(s.to_string()))
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<RawWhen, A::Error> {
+                let mut v = Vec::new();
+                while let Some(x) = seq.next_element::<Spanned<String>>()? {
+                    v.push(x);
+                }
+                Ok(RawWhen::Many(v))
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+/// The alternatives of a `when` as scenario items.
+pub fn when_items(file: FileId, w: &Spanned<RawWhen>) -> Vec<Item> {
+    match w.get_ref() {
+        RawWhen::One(text) => vec![Item {
+            text: text.trim().to_string(),
+            span: inner_span(file, &Spanned::new(w.span(), String::new())),
+        }],
+        RawWhen::Many(v) => v.iter().map(|s| item(file, s)).collect(),
+    }
+}
+
+/// A triggered event chosen for a step: the trigger's index and its action.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Fired {
+    /// The trigger (in file order).
+    pub index: usize,
+    /// Its action, printed.
+    pub action: String,
+}
+
+/// The triggers of one run.
+#[derive(Clone, Debug)]
+pub struct Triggers<'s> {
+    triggers: &'s [Trigger],
+    vocab: Vocabulary,
+    spent: Vec<bool>,
+    rng: Rng,
+}
+
+impl<'s> Triggers<'s> {
+    /// The triggers of `scenario`, none spent.
+    pub fn new(scenario: &'s Scenario, knowledge: &Knowledge) -> Triggers<'s> {
+        Triggers {
+            triggers: &scenario.triggers,
+            vocab: vocabulary(knowledge),
+            spent: vec![false; scenario.triggers.len()],
+            rng: Rng::new(scenario.seed),
+        }
+    }
+
+    /// The triggered events of a step of `world` whose other actions are `actions`
+    /// (the agent's attempt or the controller's request first, then the scripted
+    /// events); `attempt` is the agent's attempted action, `None` at a controller's step
+    /// (where nothing fires).
+    pub fn fire(
+        &mut self,
+        world: &World<'_>,
+        actions: &[String],
+        attempt: Option<&str>,
+    ) -> Result<Vec<Fired>, Error> {
+        if attempt.is_none() || self.spent.iter().all(|&s| s) {
+            return Ok(Vec::new());
+        }
+        let attempt = attempt.and_then(Value::parse);
+        let sit = Situation {
+            state: world.state(),
+            attempt: attempt.as_ref(),
+        };
+        let mut impossible = None;
+        let mut fired: Vec<Fired> = Vec::new();
+        for (index, t) in self.triggers.iter().enumerate() {
+            if self.spent[index] {
+                continue;
+            }
+            let mut candidates = condition::instances(&t.condition, &t.template, &self.vocab, &sit);
+            if candidates.is_empty() {
+                continue;
+            }
+            if impossible.is_none() {
+                impossible = Some(world.impossible()?);
+            }
+            let impossible = impossible.as_ref().expect("just computed");
+            candidates.retain(|c| !impossible.contains(c));
+            if candidates.is_empty() || (t.chance_ppm < 1_000_000 && !self.rng.chance(t.chance_ppm))
+            {
+                continue;
+            }
+            if t.pick == Pick::Random {
+                self.rng.shuffle(&mut candidates);
+            }
+            let mut step_actions: Vec<String> = actions.to_vec();
+            step_actions.extend(fired.iter().map(|f| f.action.clone()));
+            let chosen = if t.spares_agent {
+                spared(world, &step_actions, candidates)?
+            } else {
+                candidates.into_iter().next()
+            };
+            if let Some(action) = chosen {
+                fired.push(Fired { index, action });
+            }
+        }
+        Ok(fired)
+    }
+
+    /// Steps `world` with `actions` (the agent's attempt or the controller's request
+    /// first, then the scripted events) and the triggered events they set off; returns
+    /// the transition (`happened` for `actions`, then for the triggered events) and the
+    /// triggered events that happened.
+    pub fn step(
+        &mut self,
+        world: &mut World<'_>,
+        mut actions: Vec<String>,
+        attempt: Option<&str>,
+    ) -> Result<(crate::world::Transition, Vec<String>), Error> {
+        let fired = self.fire(world, &actions, attempt)?;
+        let n = actions.len();
+        actions.extend(fired.iter().map(|f| f.action.clone()));
+        let t = world.step(&actions)?;
+        self.settle(&fired, &t.happened[n..]);
+        let happened = fired
+            .iter()
+            .zip(&t.happened[n..])
+            .filter(|(_, h)| **h)
+            .map(|(f, _)| f.action.clone())
+            .collect();
+        Ok((t, happened))
+    }
+
+    /// Records which of the step's fired events happened (`happened[i]` for `fired[i]`):
+    /// those are spent.
+    pub fn settle(&mut self, fired: &[Fired], happened: &[bool]) {
+        for (f, &h) in fired.iter().zip(happened) {
+            if h {
+                self.spent[f.index] = true;
+            }
+        }
+    }
+}
+
+/// The first candidate with which the agent's actions of the step happen as they would
+/// without it.
+fn spared(
+    world: &World<'_>,
+    actions: &[String],
+    candidates: Vec<String>,
+) -> Result<Option<String>, Error> {
+    let agent_happened = |t: &crate::world::Transition| t.happened.first().copied();
+    let without = world.clone().step(actions)?;
+    for c in candidates {
+        let mut with: Vec<String> = actions.to_vec();
+        with.push(c.clone());
+        match world.clone().step(&with) {
+            Ok(t) if agent_happened(&t) == agent_happened(&without) => return Ok(Some(c)),
+            // A clash among the exogenous actions, or the agent's action made to fail.
+            Ok(_) | Err(Error::World(_)) => {}
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(None)
+}
+
+/// The vocabulary of the knowledge's physical domain.
+pub fn vocabulary(k: &Knowledge) -> Vocabulary {
+    Vocabulary::new(
+        &k.fluents,
+        k.sorts.iter(),
+        &k.exogenous_actions,
+        &k.agent_actions,
+    )
+}
+
+/// Checks the scenario's triggers against the domain; errors go to `diags`.
+pub fn check(scenario: &Scenario, knowledge: &Knowledge, diags: &mut Diagnostics) {
+    let vocab = vocabulary(knowledge);
+    for t in &scenario.triggers {
+        condition::check(&t.condition, &t.template, &vocab, diags);
+    }
+}
