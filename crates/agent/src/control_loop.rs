@@ -31,7 +31,7 @@ use crate::scenario::Scenario;
 use crate::terms;
 use crate::trace::{Actor, Outcome, Trace, TraceStep};
 use crate::triggers::Triggers;
-use crate::world::{Transition, World};
+use crate::world::World;
 use aspire_program::{Symbol, SymbolRef};
 
 /// Runs a scenario whose knowledge is compiled, with the default reasoner.
@@ -158,7 +158,7 @@ fn play(
     let mut actions = vec![history.text(select)];
     actions.extend(events.iter().cloned());
     let (t, fired) = triggers.step(world, actions, None)?;
-    let (mut events, impossible_events) = split_events(events, &t);
+    let (mut events, impossible_events) = t.split_events(events);
     events.extend(fired);
     steps.push(TraceStep {
         step: 0,
@@ -190,7 +190,7 @@ fn play(
             let mut actions = vec![history.text(a)];
             actions.extend(events.iter().cloned());
             let (t, fired) = triggers.step(world, actions, None)?;
-            let (mut events, impossible_events) = split_events(events, &t);
+            let (mut events, impossible_events) = t.split_events(events);
             events.extend(fired);
             steps.push(TraceStep {
                 step: k,
@@ -247,7 +247,7 @@ fn play(
         actions.extend(events.iter().cloned());
         let (t, fired) = triggers.step(world, actions, Some(&step.action))?;
         step.happened = t.happened[0];
-        (step.events, step.impossible_events) = split_events(events, &t);
+        (step.events, step.impossible_events) = t.split_events(events);
         step.events.extend(fired);
         history.happened(action, step.happened, k);
         if let Some(name) = started_activity(history, action) {
@@ -260,19 +260,6 @@ fn play(
         steps.push(step);
     }
     Ok(outcome)
-}
-
-/// The events of a step (the transition's actions after the first, the agent's or the
-/// controller's) that happened, and those that did not.
-fn split_events(events: Vec<String>, t: &Transition) -> (Vec<String>, Vec<String>) {
-    let (done, not): (Vec<_>, Vec<_>) = events
-        .into_iter()
-        .zip(t.happened.iter().skip(1))
-        .partition(|(_, h)| **h);
-    (
-        done.into_iter().map(|(e, _)| e).collect(),
-        not.into_iter().map(|(e, _)| e).collect(),
-    )
 }
 
 /// The reasoner `config` asks for: incremental when it says so and the mind splits into

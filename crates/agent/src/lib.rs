@@ -24,6 +24,8 @@
 //! - [`stepper`]: the same loop with the world taken out — an [`stepper::Agent`] that
 //!   its caller (a robot's control node) feeds observations and asks for the next
 //!   action;
+//! - [`tp`]: the traditional planner, the baseline of the trials: plan, execute,
+//!   replan only when an action fails (`controller = "tp"`);
 //! - [`trace`]: the trace (each step's actions, observations, diagnosis, beliefs and
 //!   measurements), readable and as JSON lines;
 //! - [`terms`]: ground terms across the symbol tables of the run, the world and the
@@ -60,13 +62,14 @@ pub mod sensors;
 pub mod signature;
 pub mod stepper;
 pub mod terms;
+pub mod tp;
 pub mod trace;
 pub mod triggers;
 pub mod world;
 
 pub use error::{Error, WorldFailure};
 pub use reasoner::Config;
-pub use scenario::{ReadFile, no_files};
+pub use scenario::{Controller, ReadFile, no_files};
 pub use trace::{Actor, Outcome, StepStats, Trace, TraceStep, Warning};
 
 use aspire_base::{Diagnostics, SourceMap};
@@ -186,7 +189,7 @@ fn run(
             line: d.render_plain(&sources).trim_end().to_string(),
         })
         .collect();
-    match control_loop::run_with(&scenario, &knowledge, config) {
+    match run_compiled(&scenario, &knowledge, config) {
         Ok(mut t) => {
             t.warnings = warnings;
             Ok(t)
@@ -200,5 +203,19 @@ fn run(
             Err(Error::Stopped { step, trace, error })
         }
         Err(e) => Err(e),
+    }
+}
+
+/// Runs a scenario whose knowledge is compiled, by the controller `config` names or
+/// else the scenario's: the intentional agent ([`control_loop`]) or the traditional
+/// planner ([`tp`]).
+pub fn run_compiled(
+    scenario: &scenario::Scenario,
+    knowledge: &domain::Knowledge,
+    config: &Config,
+) -> Result<Trace, Error> {
+    match config.controller.unwrap_or(scenario.controller) {
+        scenario::Controller::Ati => control_loop::run_with(scenario, knowledge, config),
+        scenario::Controller::Tp => tp::run(scenario, knowledge),
     }
 }

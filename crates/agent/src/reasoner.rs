@@ -87,6 +87,8 @@ pub struct Config {
     /// step costs the next step nothing but a wait that is rarely more than a few
     /// microseconds]
     pub ground_ahead: bool,
+    /// Who acts, overriding the scenario's `controller`. [default: the scenario's]
+    pub controller: Option<crate::scenario::Controller>,
 }
 
 impl Default for Config {
@@ -96,6 +98,7 @@ impl Default for Config {
             spare_names: 2,
             background_start: true,
             ground_ahead: true,
+            controller: None,
         }
     }
 }

@@ -37,6 +37,21 @@ pub struct Transition {
     pub happened: Vec<bool>,
 }
 
+impl Transition {
+    /// The scripted events of a step (`events`, the transition's actions after the first,
+    /// the agent's or the controller's) that happened, and those that did not.
+    pub fn split_events(&self, events: Vec<String>) -> (Vec<String>, Vec<String>) {
+        let (done, not): (Vec<_>, Vec<_>) = events
+            .into_iter()
+            .zip(self.happened.iter().skip(1))
+            .partition(|(_, h)| **h);
+        (
+            done.into_iter().map(|(e, _)| e).collect(),
+            not.into_iter().map(|(e, _)| e).collect(),
+        )
+    }
+}
+
 impl<'k> World<'k> {
     /// The world in the given state (the true fluents); checks it against the domain's
     /// state constraints.

@@ -26,6 +26,7 @@ fn config(incremental: bool, spare_names: u32) -> Config {
         spare_names,
         background_start: false,
         ground_ahead: false,
+        ..Config::default()
     }
 }
 

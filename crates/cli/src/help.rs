@@ -108,7 +108,7 @@ in the input, 1 an error in the command line.
 
 /// The help of `aspire agent`.
 pub const AGENT: &str = "\
-usage: aspire agent run [--json] [--stats] [FILE.toml|DIR]...
+usage: aspire agent run [--json] [--stats] [--controller=ati|tp] [FILE.toml|DIR]...
 
 Runs scenarios of the intentional agent: each scenario file (or every *.toml of a
 directory, in name order) is run step by step; without paths, the six robot scenarios
@@ -116,10 +116,12 @@ of the built-in domain.
 
 Options:
 
-  --json     : print JSON lines (a start record, one record per step, a summary;
-               the schema is docs/agent-json.md)
-  --stats,-s : print the grounding and solving times and sizes of each step
-  --help,-h  : print this help and exit
+  --json         : print JSON lines (a start record, one record per step, a summary;
+                   the schema is docs/agent-json.md)
+  --stats,-s     : print the grounding and solving times and sizes of each step
+  --controller=C : who acts, whatever the scenarios say: ati (the intentional agent)
+                   or tp (the traditional planner)
+  --help,-h      : print this help and exit
 
 Reading the trace: a step is one line `step K ACTOR ACTION`, then
   observed    what the robot saw at step K, before the step's action (its sensor

@@ -229,7 +229,10 @@ fn agent_error(e: aspire_agent::Error) -> (Option<Box<aspire_agent::Trace>>, Str
 /// files in name order).
 fn run_agent(args: &args::AgentArgs) -> ExitCode {
     let stats = args.stats;
-    let config = aspire_agent::Config::default();
+    let config = aspire_agent::Config {
+        controller: args.controller,
+        ..aspire_agent::Config::default()
+    };
     let mut runs: Vec<AgentRun> = Vec::new();
     if args.paths.is_empty() {
         for i in 0..aspire_agent::BUILTIN_SCENARIOS.len() {

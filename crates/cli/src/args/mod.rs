@@ -297,7 +297,7 @@ pub struct AlArgs {
     pub help: bool,
 }
 
-/// `aspire agent run [--json] [--stats] [FILE|DIR]…`.
+/// `aspire agent run [--json] [--stats] [--controller=ati|tp] [FILE|DIR]…`.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct AgentArgs {
     /// Scenario files or directories (none: the built-in scenarios).
@@ -306,6 +306,8 @@ pub struct AgentArgs {
     pub json: bool,
     /// `--stats`: solver statistics per step.
     pub stats: bool,
+    /// `--controller=ati|tp`: who acts, overriding the scenarios' `controller`.
+    pub controller: Option<aspire_agent::Controller>,
     /// `--help`.
     pub help: bool,
 }
@@ -397,7 +399,7 @@ where
             }
             Some("--help" | "-h") if argv.len() == 2 => Ok(Command::AgentHelp),
             _ => Err(ArgError::Usage(
-                "usage: aspire agent run [--json] [--stats] [FILE.toml|DIR]...".to_string(),
+                "usage: aspire agent run [--json] [--stats] [--controller=ati|tp] [FILE.toml|DIR]...".to_string(),
             )),
         },
         _ => {

@@ -189,6 +189,13 @@ fn subcommands_have_their_own_options() {
         }
         other => panic!("{other:?}"),
     }
+    match parse(["agent", "run", "--controller=tp", "s.toml"]) {
+        Ok(Command::Agent(a)) => {
+            assert_eq!(a.controller, Some(aspire_agent::Controller::Tp));
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(parse(["agent", "run", "--controller=bdi"]).is_err());
     assert_eq!(parse(["agent", "--help"]), Ok(Command::AgentHelp));
     assert_eq!(parse(["agent", "run", "--help"]), Ok(Command::AgentHelp));
     assert!(

@@ -1,0 +1,42 @@
+% The traditional planner: diagnosis of its history and a shortest plan, in one call.
+%
+% These rules sit on top of the ASP translation of an AL physical domain (holds/2,
+% occurs/2, impossible/2, step/1, the sorts physical_inertial_fluent/1,
+% physical_agent_action/1, physical_exogenous_action/1). They name no fluent or action
+% of a particular domain. The planner adds, at each call: its history obs(F,B,I) and
+% attempt(A,I), now(N) (the current step), step(0..H), last(H) (H = N + max_len), and
+% goal(I), which holds when the scenario's goal holds at I.
+%
+% Unlike the intentional agent (domain/aia.lp) it knows no activities and no goal
+% selection: it explains what it observed, then plans from what it believes now.
+% CR-rules, lexicographically by priority (higher first):
+%   @2  diagnosis: unobserved exogenous actions in the past, as few as possible;
+%   @1  plan length: actions from now on, as few as possible.
+
+% The initial state: what was observed; the domain's defaults place the rest at step 0
+% through its translation (a completion by choice, the awareness axiom, would let the
+% planner believe whatever makes its plan shortest: that the book is already there).
+% What neither says stays unknown, and the planner does not believe it.
+holds(F,0) :- obs(F,true,0).
+-holds(F,0) :- obs(F,false,0).
+
+% Observations are facts about the past: no belief may contradict them.
+:- obs(F,true,I), -holds(F,I).
+:- obs(F,false,I), holds(F,I).
+
+% An attempted action happened unless it was impossible (AIA rule 34).
+occurs(A,I) :- attempt(A,I), now(N), I < N, not impossible(A,I).
+
+% Diagnosis: an unobserved exogenous action may have happened before now.
+tp_diagnosis(E,I): occurs(E,I) :+ physical_exogenous_action(E), now(N), step(I), I < N. [1@2]
+
+% Planning: from now on, one agent action per step at most, without gaps, the goal at
+% the end, as few actions as possible.
+tp_plan(A,I): occurs(A,I) :+ physical_agent_action(A), now(N), last(H), step(I), N <= I, I < H. [1@1]
+:- occurs(A1,I), occurs(A2,I), A1 != A2, physical_agent_action(A1), physical_agent_action(A2).
+tp_acted(I) :- occurs(A,I), physical_agent_action(A), now(N), N <= I.
+:- tp_acted(I), now(N), N < I, not tp_acted(I-1).
+:- last(H), not goal(H).
+
+#show holds/2.
+#show occurs/2.
