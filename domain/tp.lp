@@ -9,9 +9,12 @@
 %
 % Unlike the intentional agent (domain/aia.lp) it knows no activities and no goal
 % selection: it explains what it observed, then plans from what it believes now.
-% CR-rules, lexicographically by priority (higher first):
-%   @2  diagnosis: unobserved exogenous actions in the past, as few as possible;
-%   @1  plan length: actions from now on, as few as possible.
+% Lexicographically by priority (higher first), as the agent's (domain/aia.lp):
+%   @3  diagnosis: unobserved exogenous actions in the past, as few as possible (a
+%       CR-rule);
+%   @2  the domain's defaults, softly, at the current step (the same knowledge the
+%       agent weighs between equally small diagnoses);
+%   @1  plan length: actions from now on, as few as possible (a CR-rule).
 
 % The initial state: what was observed; the domain's defaults place the rest at step 0
 % through its translation (a completion by choice, the awareness axiom, would let the
@@ -28,7 +31,11 @@ holds(F,0) :- obs(F,true,0).
 occurs(A,I) :- attempt(A,I), now(N), I < N, not impossible(A,I).
 
 % Diagnosis: an unobserved exogenous action may have happened before now.
-tp_diagnosis(E,I): occurs(E,I) :+ physical_exogenous_action(E), now(N), step(I), I < N. [1@2]
+tp_diagnosis(E,I): occurs(E,I) :+ physical_exogenous_action(E), now(N), step(I), I < N. [1@3]
+
+% The defaults, softly, at the current step: each defeated default costs 1.
+:~ now(N), defeated_default(D,N). [1@2,D]
+#defined defeated_default/2.
 
 % Planning: from now on, one agent action per step at most, without gaps, the goal at
 % the end, as few actions as possible.

@@ -64,6 +64,7 @@ pub mod stepper;
 pub mod terms;
 pub mod tp;
 pub mod trace;
+pub mod trials;
 pub mod triggers;
 pub mod world;
 

@@ -153,12 +153,13 @@ pub fn only_with_when(
     }
 }
 
-/// A `when` as read: one string or a list of alternatives.
+/// A `when` as read: one string or a list of alternatives (also the alternatives of a
+/// trial specification's initial states: one fluent or a list of them).
 #[derive(Debug)]
 pub enum RawWhen {
-    /// `when = "…"`.
+    /// `"…"`.
     One(String),
-    /// `when = ["…", "…"]`.
+    /// `["…", "…"]`.
     Many(Vec<Spanned<String>>),
 }
 

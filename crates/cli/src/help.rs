@@ -141,6 +141,24 @@ Exit codes: 0 every scenario ran, 65 an error in a scenario or its domain, 1 an 
 in the command line.
 ";
 
+/// The help of `aspire agent trials`.
+pub const TRIALS: &str = "\
+usage: aspire agent trials [--csv FILE] [--svg FILE] [--jobs N] SPEC.toml
+
+Runs batch trials: every initial state of every scenario of the trial specification,
+once with each of its controllers (the intentional agent, ati, and the traditional
+planner, tp), in parallel on every core. Prints a summary table per scenario (the
+ratios of the two controllers' measures, averaged over the pairs, and their accuracy);
+docs/trials.md describes the specification and the measures.
+
+Options:
+
+  --csv FILE  : write one row per trial and controller to FILE
+  --svg FILE  : write a chart of the execution-unit ratios and accuracies to FILE
+  --jobs,-j N : run N threads (0: one per core) [0]
+  --help,-h   : print this help and exit
+";
+
 /// The help of `aspire al`.
 pub const AL: &str = "\
 usage: aspire al [options] FILE.al...

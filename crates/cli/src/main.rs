@@ -29,6 +29,7 @@ mod memory;
 mod output;
 mod run;
 mod solve;
+mod trials;
 mod verify;
 
 use aspire_base::{Diagnostics, SourceMap, Strings};
@@ -118,6 +119,11 @@ fn run_main() -> ExitCode {
             ExitCode::SUCCESS
         }
         args::Command::Agent(a) => run_agent(&a),
+        args::Command::TrialsHelp => {
+            out_text(help::TRIALS);
+            ExitCode::SUCCESS
+        }
+        args::Command::Trials(a) => trials::run(&a),
     }
 }
 

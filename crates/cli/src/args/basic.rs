@@ -2,7 +2,9 @@
 //! `search.rs`), each checked as clingo checks it.
 
 use super::value::{Tokens, int_prefix, is_off};
-use super::{AgentArgs, AlArgs, Args, Bad, CrMode, EnumMode, Mode, OptMode, Outf, ProjectMode};
+use super::{
+    AgentArgs, AlArgs, Args, Bad, CrMode, EnumMode, Mode, OptMode, Outf, ProjectMode, TrialsArgs,
+};
 use super::{Warnings, clasp};
 
 /// A whole value read by `f`, or invalid.
@@ -303,6 +305,31 @@ pub(crate) fn agent_controller(a: &mut AgentArgs, v: &str) -> Result<(), Bad> {
 }
 
 pub(crate) fn agent_help(a: &mut AgentArgs, v: &str) -> Result<(), Bad> {
+    a.help = clasp::flag(v)?;
+    Ok(())
+}
+
+pub(crate) fn trials_spec(a: &mut TrialsArgs, v: &str) -> Result<(), Bad> {
+    a.spec.push(v.to_string());
+    Ok(())
+}
+
+pub(crate) fn trials_csv(a: &mut TrialsArgs, v: &str) -> Result<(), Bad> {
+    a.csv = Some(v.to_string());
+    Ok(())
+}
+
+pub(crate) fn trials_svg(a: &mut TrialsArgs, v: &str) -> Result<(), Bad> {
+    a.svg = Some(v.to_string());
+    Ok(())
+}
+
+pub(crate) fn trials_jobs(a: &mut TrialsArgs, v: &str) -> Result<(), Bad> {
+    a.jobs = v.parse().map_err(|_| Bad::Invalid)?;
+    Ok(())
+}
+
+pub(crate) fn trials_help(a: &mut TrialsArgs, v: &str) -> Result<(), Bad> {
     a.help = clasp::flag(v)?;
     Ok(())
 }

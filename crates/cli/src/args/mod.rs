@@ -28,7 +28,7 @@ mod value;
 
 pub(crate) use parse::{Kind, Spec, Support};
 pub use search::{Heuristic, Search};
-pub(crate) use table::{AGENT, AL, CLINGO, GROUPS};
+pub(crate) use table::{AGENT, AL, CLINGO, GROUPS, TRIALS};
 
 use std::fmt;
 
@@ -47,6 +47,10 @@ pub enum Command {
     Agent(AgentArgs),
     /// `aspire agent --help` or `aspire agent run --help`.
     AgentHelp,
+    /// `aspire agent trials SPEC.toml …`.
+    Trials(TrialsArgs),
+    /// `aspire agent trials --help`.
+    TrialsHelp,
 }
 
 /// `--mode`.
@@ -312,6 +316,21 @@ pub struct AgentArgs {
     pub help: bool,
 }
 
+/// `aspire agent trials [--csv FILE] [--svg FILE] [--jobs N] SPEC.toml`.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct TrialsArgs {
+    /// The trial specification.
+    pub spec: Vec<String>,
+    /// `--csv`: one row per trial and controller, written to this file.
+    pub csv: Option<String>,
+    /// `--svg`: the chart, written to this file.
+    pub svg: Option<String>,
+    /// `--jobs`: worker threads (0: one per core).
+    pub jobs: usize,
+    /// `--help`.
+    pub help: bool,
+}
+
 /// A malformed command line (exit code 1, as clingo's).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum ArgError {
@@ -374,6 +393,10 @@ pub(crate) enum Bad {
     Message(String),
 }
 
+/// The usage line of `aspire agent trials`.
+pub const TRIALS_USAGE: &str =
+    "usage: aspire agent trials [--csv FILE] [--svg FILE] [--jobs N] SPEC.toml";
+
 /// Parses the arguments after the program name.
 pub fn parse<I, S>(argv: I) -> Result<Command, ArgError>
 where
@@ -397,10 +420,21 @@ where
                     Command::Agent(a)
                 })
             }
+            Some("trials") => {
+                let mut a = TrialsArgs::default();
+                TRIALS.parse(&argv[2..], &mut a)?;
+                if a.help {
+                    return Ok(Command::TrialsHelp);
+                }
+                if a.spec.len() != 1 {
+                    return Err(ArgError::Usage(TRIALS_USAGE.to_string()));
+                }
+                Ok(Command::Trials(a))
+            }
             Some("--help" | "-h") if argv.len() == 2 => Ok(Command::AgentHelp),
-            _ => Err(ArgError::Usage(
-                "usage: aspire agent run [--json] [--stats] [--controller=ati|tp] [FILE.toml|DIR]...".to_string(),
-            )),
+            _ => Err(ArgError::Usage(format!(
+                "usage: aspire agent run [--json] [--stats] [--controller=ati|tp] [FILE.toml|DIR]...\n       {TRIALS_USAGE}"
+            ))),
         },
         _ => {
             let mut a = Args::default();

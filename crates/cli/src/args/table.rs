@@ -7,7 +7,7 @@
 
 use super::basic::{self as b, off_only, refuse};
 use super::parse::{Kind, Spec, Support, Table};
-use super::{AgentArgs, AlArgs, Args, Bad, clasp as s};
+use super::{AgentArgs, AlArgs, Args, Bad, TrialsArgs, clasp as s};
 
 use Kind::{Flag, Implicit, Required};
 use Support::{Mapped, OffOnly, Ours, Refused};
@@ -708,4 +708,17 @@ pub(crate) const AGENT: Table<AgentArgs> = Table {
         Spec::new("path", None, Required, b::agent_path).many(),
     ],
     positional: |_| "path",
+};
+
+/// `aspire agent trials`.
+pub(crate) const TRIALS: Table<TrialsArgs> = Table {
+    context: "<aspire agent trials>",
+    options: &[
+        Spec::new("csv", None, Required, b::trials_csv),
+        Spec::new("svg", None, Required, b::trials_svg),
+        Spec::new("jobs", Some('j'), Required, b::trials_jobs),
+        Spec::new("help", Some('h'), Flag, b::trials_help),
+        Spec::new("spec", None, Required, b::trials_spec).many(),
+    ],
+    positional: |_| "spec",
 };
