@@ -1,11 +1,14 @@
-% The traditional planner: diagnosis of its history and a shortest plan, in one call.
+% The traditional planner: diagnosis of its history, and a shortest plan.
 %
 % These rules sit on top of the ASP translation of an AL physical domain (holds/2,
 % occurs/2, impossible/2, step/1, the sorts physical_inertial_fluent/1,
 % physical_agent_action/1, physical_exogenous_action/1). They name no fluent or action
-% of a particular domain. The planner adds, at each call: its history obs(F,B,I) and
-% attempt(A,I), now(N) (the current step), step(0..H), last(H) (H = N + max_len), and
-% goal(I), which holds when the scenario's goal holds at I.
+% of a particular domain. The planner makes two kinds of call:
+% - a diagnosis: its history obs(F,B,I) and attempt(A,I), now(N) (the current step),
+%   step(0..N); the answer set gives what it believes true (holds) and false (-holds)
+%   at N;
+% - a plan: what it believes as obs(F,B,0), now(0), step(0..H), last(H), goal(I) (the
+%   scenario's goal holds at I); H grows until a plan fits (crates/agent/src/tp).
 %
 % Unlike the intentional agent (domain/aia.lp) it knows no activities and no goal
 % selection: it explains what it observed, then plans from what it believes now.
@@ -45,5 +48,10 @@ tp_acted(I) :- occurs(A,I), physical_agent_action(A), now(N), N <= I.
 :- tp_acted(I), now(N), N < I, not tp_acted(I-1).
 :- last(H), not goal(H).
 
+#defined attempt/2.
+#defined last/1.
+#defined goal/1.
+
 #show holds/2.
+#show -holds/2.
 #show occurs/2.

@@ -114,7 +114,7 @@ impl Trace {
 }
 
 /// Per-step measurements (`--stats`).
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct StepStats {
     /// Time the call waited for the second thread (see [`Config`](crate::reasoner::Config)): for work begun
     /// before it (the session's first grounding, taking in the time step grounded
@@ -132,6 +132,23 @@ pub struct StepStats {
     pub atoms: u32,
     /// Ground rules.
     pub rules: usize,
+    /// The engine calls the step made: one for the agent, several for a traditional
+    /// planner that replans (a diagnosis, then plans on growing horizons). [default 1]
+    pub calls: u32,
+}
+
+impl Default for StepStats {
+    fn default() -> StepStats {
+        StepStats {
+            wait: Duration::ZERO,
+            ahead: Duration::ZERO,
+            ground: Duration::ZERO,
+            solve: Duration::ZERO,
+            atoms: 0,
+            rules: 0,
+            calls: 1,
+        }
+    }
 }
 
 impl StepStats {

@@ -23,17 +23,20 @@ fn physical(t: &Trace) -> Vec<String> {
         .collect()
 }
 
+/// The steps that reasoned.
 fn calls(t: &Trace) -> usize {
     t.steps.iter().filter(|s| s.stats.is_some()).count()
 }
 
 #[test]
-fn planning_makes_the_agents_plan_with_one_call() {
+fn planning_makes_the_agents_plan_once() {
     let t = run(0);
     let ati = run_builtin(0, &Config::default()).unwrap();
     assert_eq!(physical(&t), physical(&ati));
     assert_eq!(t.steps[1].plan, ati.steps[1].plan);
     assert_eq!(calls(&t), 1);
+    // A diagnosis, then the horizons 3 (too short for the 4 actions) and 6.
+    assert_eq!(t.steps[1].stats.as_ref().unwrap().calls, 3);
     assert_eq!(t.outcome, Outcome::Finished);
     assert!(t.goal_reached);
     // After the first move it observes where it is, nothing else.
@@ -108,5 +111,31 @@ fn the_scenario_names_its_controller() {
                 s
             })
             .collect::<Vec<_>>()
+    );
+}
+
+#[test]
+fn what_it_was_not_told_stays_unknown() {
+    // Nobody tells the planner whether the library is locked, and its sensors do not
+    // see locks: it must not take the lock for open (the goal) but unlock it.
+    let text = r#"name = "unknown lock"
+domain = "robot"
+controller = "tp"
+[world]
+holds = ["loc(rob1,kitchen)", "loc(book1,office)", "loc(book2,office)", "locked(library)"]
+[agent]
+goal = ["-locked(library)"]
+"#;
+    let read = |p: &Path| std::fs::read(p);
+    let t = run_text("s.toml", text, Path::new("."), &read, &Config::default()).unwrap();
+    assert_eq!(t.steps[1].plan, ["unlock(rob1,library)"]);
+    assert!(t.steps[1].beliefs.iter().all(|f| f != "locked(library)"));
+    assert!(t.goal_reached);
+    assert!(
+        t.warnings
+            .iter()
+            .any(|w| w.line.contains("locked(library)")),
+        "the fluent unknown at step 0 is warned about: {:?}",
+        t.warnings
     );
 }

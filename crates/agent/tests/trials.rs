@@ -2,8 +2,8 @@
 //! the same results with any number of threads, and bad specifications rejected at
 //! their place in the file.
 
+use aspire_agent::no_files;
 use aspire_agent::trials::{self, Options, Results, report};
-use aspire_agent::{Config, no_files};
 use std::path::Path;
 
 const SPEC: &str = r#"name = "small"
@@ -42,7 +42,7 @@ trials = 3
 fn run(spec: &str, threads: usize) -> Result<Results, String> {
     let options = Options {
         threads,
-        config: Config::default(),
+        ..Options::default()
     };
     trials::run_bytes(
         "spec.toml",

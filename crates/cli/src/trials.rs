@@ -65,7 +65,7 @@ pub(crate) fn run(args: &TrialsArgs) -> ExitCode {
     let read = |p: &std::path::Path| std::fs::read(p);
     let options = trials::Options {
         threads: args.jobs,
-        config: aspire_agent::Config::default(),
+        ..trials::Options::default()
     };
     let started = Instant::now();
     let progress = Progress {

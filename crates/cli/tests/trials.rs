@@ -53,11 +53,13 @@ fn trials_print_the_table_and_write_csv_and_svg() {
     assert!(err.contains("4 runs on 2 threads"), "{err}");
     let rows = std::fs::read_to_string(&csv).unwrap();
     assert_eq!(rows.lines().count(), 5, "{rows}");
+    // The planner's calls: a diagnosis, then the horizons 3 (too short for its four
+    // actions) and 6.
     assert!(
         rows.lines()
             .nth(1)
             .unwrap()
-            .starts_with("quiet,0,tp,true,1,1,"),
+            .starts_with("quiet,0,tp,true,1,3,"),
         "{rows}"
     );
     assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg "));

@@ -4,8 +4,8 @@
 //!
 //! ```text
 //! step 0:  the controller gives the goal; the robot senses the initial state
-//! step k:  no plan? diagnose the history and plan a shortest plan from the beliefs
-//!          (one reasoning call, `planner`); an empty plan or none: stop
+//! step k:  no plan? diagnose the history, then plan a shortest plan from the beliefs
+//!          (`planner`); the goal believed to hold, or no plan: stop
 //!          ─▶ attempt the plan's next action ─▶ observe what it touches
 //!          ─▶ as expected: the beliefs are the plan's expectation; otherwise the
 //!             action failed and the plan is dropped ─▶ k+1, until the plan ends
@@ -23,8 +23,8 @@
 //! A controller's `abandon` ends the run the same way at the next step.
 //!
 //! The run's trace has the agent's shape ([`Trace`]): the controller's step 0, then one
-//! step per action, the reasoning calls' measurements at the steps that planned, and a
-//! last `finish` step whose note says why it stopped.
+//! step per action, the reasoning calls' measurements at the steps that planned (with
+//! the number of calls), and a last `finish` step whose note says why it stopped.
 
 pub mod planner;
 
@@ -60,6 +60,7 @@ pub fn run(scenario: &Scenario, knowledge: &Knowledge) -> Result<Trace, Error> {
         scenario,
         knowledge,
         goal_rule: planner::goal_rule(&goal),
+        goal: goal.clone(),
         world: World::new(knowledge, holds)?,
         triggers: Triggers::new(scenario, knowledge),
         symbols,
@@ -98,6 +99,8 @@ struct Tp<'a> {
     scenario: &'a Scenario,
     knowledge: &'a Knowledge,
     goal_rule: String,
+    /// The goal's literals.
+    goal: Vec<(String, bool)>,
     world: World<'a>,
     triggers: Triggers<'a>,
     /// Interns the scenario's terms to print them as the world does.
@@ -232,29 +235,52 @@ impl Tp<'_> {
                 if let Some(why) = stop {
                     return Ok(self.finish(step, why, None));
                 }
-                let p = planner::plan(
-                    self.knowledge,
-                    &self.history,
-                    &self.goal_rule,
-                    k,
-                    self.scenario.max_len,
-                )?;
+                let d = planner::diagnose(self.knowledge, &self.history, k)?;
                 self.planned = true;
                 self.failed = false;
-                step.diagnosis = p.diagnosis;
-                if !p.found {
-                    let why = "no consistent diagnosis and plan (no answer set): the planner stops";
-                    return Ok(self.finish(step, why, Some(p.stats)));
+                step.diagnosis = d.diagnosis.clone();
+                if !d.found {
+                    let why = "no consistent diagnosis (no answer set): the planner stops";
+                    return Ok(self.finish(step, why, Some(d.stats)));
                 }
-                let mut states = p.states.into_iter();
-                self.beliefs = states.next().unwrap_or_default();
+                self.beliefs = d.beliefs.clone();
+                // A goal of inertial fluents is checked on the beliefs without a call; one
+                // with a defined fluent by planning (it finds the empty plan).
+                let believed = |(f, v): &(String, bool)| {
+                    if *v {
+                        d.beliefs.contains(f)
+                    } else {
+                        d.disbeliefs.contains(f)
+                    }
+                };
+                if self.goal.iter().all(believed) {
+                    let why = "the goal holds in its beliefs: the planner stops";
+                    return Ok(self.finish(step, why, Some(d.stats)));
+                }
+                let p = planner::plan(
+                    self.knowledge,
+                    &d,
+                    &self.goal_rule,
+                    self.scenario.max_len,
+                    k,
+                )?;
+                let stats = StepStats {
+                    ground: d.stats.ground + p.stats.ground,
+                    solve: d.stats.solve + p.stats.solve,
+                    calls: d.stats.calls + p.stats.calls,
+                    ..p.stats
+                };
+                if !p.found {
+                    let why = "no plan within max_len: the planner stops";
+                    return Ok(self.finish(step, why, Some(stats)));
+                }
                 if p.plan.is_empty() {
                     let why = "the goal holds in its beliefs: the planner stops";
-                    return Ok(self.finish(step, why, Some(p.stats)));
+                    return Ok(self.finish(step, why, Some(stats)));
                 }
                 step.plan = p.plan.clone();
-                step.stats = Some(p.stats);
-                self.plan = p.plan.into_iter().zip(states).collect();
+                step.stats = Some(stats);
+                self.plan = p.plan.into_iter().zip(p.states).collect();
             }
             let (action, expected) = self.plan.pop_front().expect("a plan to follow");
             step.action = action.clone();

@@ -1,26 +1,44 @@
-//! The traditional planner's reasoning call: diagnose the history, plan from now.
+//! The traditional planner's reasoning calls: diagnose the history, then plan from what
+//! it believes.
 //!
-//! The program is the world's (the AL translation of the physical domain: the same
-//! causal laws, state constraints and executability conditions the agent's mind and the
-//! world simulator use), `domain/tp.lp`, the goal as `goal(I)`, the planner's history
-//! (`obs/3`, `attempt/2`), `now(n)`, `step(0..n+max_len)` and `last(n+max_len)`. Its
-//! optimal answer set (fewest unobserved exogenous actions, then the shortest plan)
-//! gives the diagnosis (exogenous actions before now), the beliefs at every step from
-//! now on, and the plan (the agent actions from now on, one per step). The beliefs
-//! after each planned action are the planner's expectations: the loop checks its
-//! observations against them without another call.
+//! Both are the world's program (the AL translation of the physical domain: the same
+//! causal laws, state constraints and executability conditions the agent's mind and
+//! the world simulator use) with `domain/tp.lp`:
+//!
+//! - [`diagnose`]: the history (`obs/3`, `attempt/2`), `now(n)`, `step(0..n)`; the
+//!   optimal answer set (fewest unobserved exogenous actions, then the defaults at `n`)
+//!   gives the diagnosis and the believed state at `n`: the fluents it believes true,
+//!   those it believes false, and no others (what neither the observations nor the
+//!   defaults place stays unknown);
+//! - [`plan`]: the believed state as `obs(F, B, 0)` (nothing for an unknown fluent),
+//!   `goal(I)`, `step(0..h)`,
+//!   `last(h)` for growing horizons `h` (3, 6, 9, …, `max_len`), until one has an
+//!   answer set: its plan is a shortest one (a shorter plan would have fitted an
+//!   earlier horizon, and within a horizon the CR-rule keeps the plan shortest), its
+//!   states the planner's expectations after each action, which the loop checks its
+//!   observations against without another call.
+//!
+//! Two calls rather than one: in one call the tie between equally small diagnoses would
+//! go to the one with the shortest plan (the book the robot misses has gone to the
+//! library, so there is nothing left to do), and proving the lower bound on the plan
+//! length on the longest horizon costs more than the growing horizons together (most
+//! plans are much shorter than `max_len`). The authors' planner, too, diagnoses first
+//! and lengthens its horizon.
 
 use crate::domain::Knowledge;
 use crate::error::Error;
 use crate::terms::binary_at;
 use crate::trace::StepStats;
-use aspire_engine::{Control, Options, Symbol};
+use aspire_engine::{Control, Options, Symbol, SymbolRef, SymbolTable};
 use std::collections::{BTreeMap, BTreeSet};
 use std::fmt::Write as _;
 use std::time::Instant;
 
 /// The rules of the traditional planner (`domain/tp.lp`).
 pub const TP_LP: &str = include_str!("../../../../domain/tp.lp");
+
+/// How much a planning horizon grows from one call to the next.
+const HORIZON_STEP: u32 = 3;
 
 /// The planner's history: what it observed and attempted, printed.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
@@ -44,20 +62,31 @@ impl PlanHistory {
     }
 }
 
-/// The outcome of one call.
+/// The outcome of a diagnosis.
 #[derive(Clone, Debug, Default, PartialEq)]
-pub struct Planned {
-    /// Whether the program had an answer set (a consistent diagnosis and a plan within
-    /// the horizon).
+pub struct Diagnosed {
+    /// Whether the history has an explanation.
     pub found: bool,
-    /// The plan: agent actions in order.
-    pub plan: Vec<String>,
-    /// The believed state (its true physical fluents) now and after each planned
-    /// action: `plan.len() + 1` states.
-    pub states: Vec<BTreeSet<String>>,
+    /// The physical fluents it believes true now.
+    pub beliefs: BTreeSet<String>,
+    /// The physical fluents it believes false now (the others are unknown).
+    pub disbeliefs: BTreeSet<String>,
     /// The unobserved exogenous actions assumed, `(action, step)`, sorted.
     pub diagnosis: Vec<(String, u32)>,
     /// Measurements of the call.
+    pub stats: StepStats,
+}
+
+/// The outcome of planning.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Planned {
+    /// Whether a plan of at most `max_len` actions was found.
+    pub found: bool,
+    /// The plan: agent actions in order.
+    pub plan: Vec<String>,
+    /// The expected state after each planned action: `plan.len()` states.
+    pub states: Vec<BTreeSet<String>>,
+    /// Measurements of the calls together (their number in `calls`).
     pub stats: StepStats,
 }
 
@@ -73,34 +102,25 @@ pub fn goal_rule(goal: &[(String, bool)]) -> String {
     format!("goal(I) :- step(I), {}.\n", body.join(", "))
 }
 
-/// Diagnoses `history` and plans from step `now` with plans of at most `max_len`
-/// actions, for the goal rule `goal`.
-pub fn plan(
+/// One call: the world's program, `domain/tp.lp` and `facts`, solved for the optimal
+/// answer set (none when it has no answer set).
+fn call(
     knowledge: &Knowledge,
-    history: &PlanHistory,
-    goal: &str,
-    now: u32,
-    max_len: u32,
-) -> Result<Planned, Error> {
-    let last = now + max_len;
-    // Branch-and-bound: the plan-length level's lower bound is what core-guided search
-    // spends its time proving on a horizon much longer than the plan (a 12-action plan
-    // within 17 steps: about 60% less solving time here).
+    facts: &str,
+    step: u32,
+) -> Result<(Control, Option<Vec<Symbol>>, StepStats), Error> {
+    // Branch-and-bound: core-guided search spends its time proving the plan-length
+    // level's lower bound, which the growing horizons already give.
     let mut options = Options::default();
     options.solve.opt_strategy = aspire_solve::OptStrategy::Bb;
     let mut ctl = Control::with_symbols(options, knowledge.world_symbols.clone());
     ctl.add_ast(&knowledge.world);
     ctl.add_text("domain/tp.lp", TP_LP);
-    ctl.add_text("<goal>", goal);
-    let facts = format!(
-        "{}now({now}).\nstep(0..{last}).\nlast({last}).\n",
-        history.facts()
-    );
-    ctl.add_text("<history>", &facts);
+    ctl.add_text("<planner>", facts);
     let t0 = Instant::now();
     if let Err(error) = ctl.ground() {
         return Err(Error::Reasoning {
-            step: now,
+            step,
             error,
             diagnostics: Some(ctl.diagnostics().render(ctl.sources())),
         });
@@ -113,7 +133,7 @@ pub fn plan(
         true
     })
     .map_err(|error| Error::Reasoning {
-        step: now,
+        step,
         error,
         diagnostics: None,
     })?;
@@ -124,48 +144,131 @@ pub fn plan(
         rules: ctl.program().rules.len(),
         ..StepStats::default()
     };
-    let Some(model) = best else {
-        return Ok(Planned {
-            stats,
-            ..Planned::default()
-        });
-    };
-    Ok(read(&ctl, knowledge, &model, now, stats))
+    Ok((ctl, best, stats))
 }
 
-/// The plan, the believed states and the diagnosis of the optimal model.
-fn read(ctl: &Control, k: &Knowledge, model: &[Symbol], now: u32, stats: StepStats) -> Planned {
+/// Explains `history` up to step `now` and says what the planner believes then.
+pub fn diagnose(
+    knowledge: &Knowledge,
+    history: &PlanHistory,
+    now: u32,
+) -> Result<Diagnosed, Error> {
+    let facts = format!("{}now({now}).\nstep(0..{now}).\n", history.facts());
+    let (ctl, model, stats) = call(knowledge, &facts, now)?;
+    let Some(model) = model else {
+        return Ok(Diagnosed {
+            stats,
+            ..Diagnosed::default()
+        });
+    };
     let t = ctl.symbols();
-    let now = now as i32;
+    let mut d = Diagnosed {
+        found: true,
+        stats,
+        ..Diagnosed::default()
+    };
+    for &s in &model {
+        if let Some((a, i)) = binary_at(t, s, "occurs") {
+            let text = t.to_string(a);
+            if knowledge.exogenous_actions.contains(&text) {
+                d.diagnosis.push((text, i as u32));
+            }
+        } else if let Some((f, i, positive)) = holds_at(t, s)
+            && i == now as i32
+        {
+            let text = t.to_string(f);
+            if knowledge.fluents.contains(&text) {
+                if positive {
+                    d.beliefs.insert(text);
+                } else {
+                    d.disbeliefs.insert(text);
+                }
+            }
+        }
+    }
+    d.diagnosis.sort();
+    Ok(d)
+}
+
+/// `holds(F, I)` or `-holds(F, I)` in a model: the fluent, the step, and whether it is
+/// the positive atom.
+fn holds_at(t: &SymbolTable, s: Symbol) -> Option<(Symbol, i32, bool)> {
+    match t.get(s) {
+        SymbolRef::Fun {
+            name,
+            args: &[f, i],
+            negative,
+        } if t.str(name) == "holds" => Some((f, i.as_int()?, !negative)),
+        _ => None,
+    }
+}
+
+/// A shortest plan of at most `max_len` actions from the believed state of `beliefs`
+/// (a [`diagnose`]'s: the fluents believed true, those believed false, the others
+/// unknown) to the goal of `goal` (a [`goal_rule`]); `now` names the step in errors.
+pub fn plan(
+    knowledge: &Knowledge,
+    beliefs: &Diagnosed,
+    goal: &str,
+    max_len: u32,
+    now: u32,
+) -> Result<Planned, Error> {
+    let mut state = String::new();
+    for f in &beliefs.beliefs {
+        let _ = writeln!(state, "obs({f},true,0).");
+    }
+    for f in &beliefs.disbeliefs {
+        let _ = writeln!(state, "obs({f},false,0).");
+    }
+    let mut total = StepStats {
+        calls: 0,
+        ..StepStats::default()
+    };
+    let mut h = 0;
+    while h < max_len {
+        h = (h + HORIZON_STEP).min(max_len);
+        let facts = format!("{state}{goal}now(0).\nstep(0..{h}).\nlast({h}).\n");
+        let (ctl, model, stats) = call(knowledge, &facts, now)?;
+        total.ground += stats.ground;
+        total.solve += stats.solve;
+        total.atoms = stats.atoms;
+        total.rules = stats.rules;
+        total.calls += 1;
+        if let Some(model) = model {
+            return Ok(read(&ctl, knowledge, &model, total));
+        }
+    }
+    Ok(Planned {
+        stats: total,
+        ..Planned::default()
+    })
+}
+
+/// The plan and the expected states of the optimal model of a planning call.
+fn read(ctl: &Control, k: &Knowledge, model: &[Symbol], stats: StepStats) -> Planned {
+    let t = ctl.symbols();
     let mut plan: BTreeMap<i32, String> = BTreeMap::new();
     let mut states: BTreeMap<i32, BTreeSet<String>> = BTreeMap::new();
-    let mut diagnosis = Vec::new();
     for &s in model {
         if let Some((a, i)) = binary_at(t, s, "occurs") {
             let text = t.to_string(a);
-            if i >= now && k.agent_actions.contains(&text) {
+            if k.agent_actions.contains(&text) {
                 plan.insert(i, text);
-            } else if i < now && k.exogenous_actions.contains(&text) {
-                diagnosis.push((text, i as u32));
             }
-        } else if let Some((f, i)) = binary_at(t, s, "holds")
-            && i >= now
-        {
+        } else if let Some((f, i)) = binary_at(t, s, "holds") {
             let text = t.to_string(f);
             if k.fluents.contains(&text) {
                 states.entry(i).or_default().insert(text);
             }
         }
     }
-    diagnosis.sort();
     let n = plan.len() as i32;
     Planned {
         found: true,
         plan: plan.into_values().collect(),
-        states: (now..=now + n)
+        states: (1..=n)
             .map(|i| states.remove(&i).unwrap_or_default())
             .collect(),
-        diagnosis,
         stats,
     }
 }

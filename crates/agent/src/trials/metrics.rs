@@ -2,8 +2,10 @@
 //!
 //! - `plans`: the plans made, the steps whose trace shows a new plan (the agent's
 //!   `start`, the planner's planning calls that found a non-empty plan);
-//! - `reasoning_calls` and `reasoning_ms`: the steps that called the reasoner and their
-//!   latency (waiting, grounding, solving; [`crate::trace::StepStats::latency`]);
+//! - `reasoning_calls` and `reasoning_ms`: the engine calls of the steps that reasoned
+//!   (one a step for the agent; a diagnosis and the planning horizons for the planner)
+//!   and their latency (waiting, grounding, solving;
+//!   [`crate::trace::StepStats::latency`]);
 //! - `exec_steps` and `exec_units`: the physical actions attempted (failed ones too, as
 //!   a robot spends the time) and their cost in execution units by action name;
 //! - `goal_reached`: whether the goal holds in the true final state.
@@ -71,7 +73,7 @@ pub fn measure(
             m.plans += 1;
         }
         if let Some(st) = &s.stats {
-            m.reasoning_calls += 1;
+            m.reasoning_calls += st.calls;
             m.reasoning_ms += st.latency().as_secs_f64() * 1e3;
         }
         if knowledge.agent_actions.contains(&s.action) {

@@ -41,12 +41,28 @@ use std::sync::Mutex;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// How trials are run.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub struct Options {
-    /// Worker threads; 0 means one per core.
+    /// Worker threads; 0 means one per core. [default 0]
     pub threads: usize,
-    /// The agent's reasoner.
+    /// The agent's reasoner. [default: incremental, without the second thread
+    /// (`Config::background_start` and `Config::ground_ahead` off): in a batch every
+    /// core already runs a trial, so the second thread only competes with them, and a
+    /// background start grounds a session's first step twice]
     pub config: Config,
+}
+
+impl Default for Options {
+    fn default() -> Options {
+        Options {
+            threads: 0,
+            config: Config {
+                background_start: false,
+                ground_ahead: false,
+                ..Config::default()
+            },
+        }
+    }
 }
 
 /// One trial: its initial state and each controller's run.
