@@ -198,7 +198,10 @@ pub fn compile(
             &mut diags,
         );
     }
-    let mut knowledge = Knowledge {
+    if diags.has_errors() {
+        return Err(diags);
+    }
+    Ok(Knowledge {
         mind,
         mind_symbols,
         aia_start,
@@ -210,14 +213,8 @@ pub fn compile(
         exogenous_actions,
         mental_exogenous_actions,
         sorts,
-        warnings: Diagnostics::default(),
-    };
-    crate::triggers::check(scenario, &knowledge, &mut diags);
-    if diags.has_errors() {
-        return Err(diags);
-    }
-    knowledge.warnings = diags;
-    Ok(knowledge)
+        warnings: diags,
+    })
 }
 
 /// `my_goal if f1, …, fn.` for the scenario's goal fluents.

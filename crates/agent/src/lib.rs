@@ -54,6 +54,7 @@ mod error;
 pub mod history;
 pub mod incremental;
 pub mod initial;
+pub mod item;
 pub mod one_shot;
 pub mod reasoner;
 pub mod rng;
@@ -65,6 +66,7 @@ pub mod terms;
 pub mod tp;
 pub mod trace;
 pub mod trials;
+pub mod trigger;
 pub mod triggers;
 pub mod world;
 
@@ -179,6 +181,10 @@ fn run(
         Err(d) => return Err(Error::Input(Box::new((sources, d)))),
     };
     let mut diags = std::mem::take(&mut knowledge.warnings);
+    triggers::check(&scenario, &knowledge, &mut diags);
+    if diags.has_errors() {
+        return Err(Error::Input(Box::new((sources, diags))));
+    }
     initial::check(&scenario, &knowledge, &mut diags)?;
     if diags.has_errors() {
         return Err(Error::Input(Box::new((sources, diags))));

@@ -50,7 +50,9 @@
 //! an event the world applies and the agent cannot account for; a triggered event never
 //! fires at those steps.
 
-use crate::triggers::Trigger;
+pub use crate::item::Item;
+use crate::item::{inner_span, item};
+use crate::trigger::Trigger;
 use aspire_base::{Diagnostic, Diagnostics, FileId, SourceMap, Span};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
@@ -86,15 +88,6 @@ pub enum SensorsRef {
     All,
     /// An ASP file defining `senses(F, I)`, resolved relative to the scenario file.
     File(PathBuf),
-}
-
-/// A string of the scenario (a fluent or an action) with its place in the file.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Item {
-    /// The text as written, e.g. `loc(book1,kitchen)` or `-locked(library)`.
-    pub text: String,
-    /// Where it is (inside the quotes).
-    pub span: Span,
 }
 
 /// An exogenous action at a step (`[[event]]`).
@@ -237,7 +230,7 @@ struct RawAgent {
 #[serde(deny_unknown_fields)]
 struct RawEvent {
     step: Option<Spanned<i64>>,
-    when: Option<Spanned<crate::triggers::RawWhen>>,
+    when: Option<Spanned<crate::trigger::RawWhen>>,
     action: Spanned<String>,
     chance: Option<Spanned<f64>>,
     pick: Option<Spanned<String>>,
@@ -269,23 +262,6 @@ pub const MAX_MAX_STEPS: u32 = 1000;
 fn span_of<T>(file: FileId, s: &Spanned<T>) -> Span {
     let r = s.span();
     Span::new(file, r.start as u32, r.end as u32)
-}
-
-/// The span of a string's contents: TOML spans include the quotes.
-pub(crate) fn inner_span(file: FileId, s: &Spanned<String>) -> Span {
-    let r = s.span();
-    if r.end >= r.start + 2 {
-        Span::new(file, r.start as u32 + 1, r.end as u32 - 1)
-    } else {
-        Span::new(file, r.start as u32, r.end as u32)
-    }
-}
-
-pub(crate) fn item(file: FileId, s: &Spanned<String>) -> Item {
-    Item {
-        text: s.get_ref().trim().to_string(),
-        span: inner_span(file, s),
-    }
 }
 
 fn bounded(
@@ -412,7 +388,7 @@ pub fn parse_scenario(
     for e in &raw.event {
         match (&e.step, &e.when) {
             (Some(s), None) => {
-                crate::triggers::only_with_when(
+                crate::trigger::only_with_when(
                     file,
                     e.chance.as_ref(),
                     e.pick.as_ref(),
@@ -426,8 +402,8 @@ pub fn parse_scenario(
                 });
             }
             (None, Some(w)) => {
-                let when = crate::triggers::when_items(file, w);
-                let options = crate::triggers::Options {
+                let when = crate::trigger::when_items(file, w);
+                let options = crate::trigger::Options {
                     chance: e.chance.as_ref().map(|c| (*c.get_ref(), span_of(file, c))),
                     pick: e
                         .pick

@@ -8,7 +8,7 @@
 //! [`fluent_literal`] and [`action`] read a scenario's ground terms into a table.
 
 use crate::error::Error;
-use crate::scenario::Item;
+use crate::item::Item;
 use aspire_base::{Span, StrId, Strings};
 use aspire_program::{Symbol, SymbolRef, SymbolTable};
 use aspire_syntax::ast::{

@@ -5,7 +5,7 @@
 //! atom), then the tests (`not`, comparisons) filter the bindings; the safety check has
 //! made sure every variable a test or the action reads is bound by then.
 
-use super::{Atom, Condition, Literal, Pattern, Value};
+use super::ast::{Atom, Condition, Literal, Pattern, Value};
 use aspire_base::{Diagnostic, Diagnostics};
 use std::collections::{BTreeMap, BTreeSet};
 

@@ -6,8 +6,8 @@
 //! when the TOML value differs from its source text (an escape sequence), errors point
 //! at the whole string instead.
 
-use super::{Atom, Condition, Conjunction, Literal, Pattern, Value};
-use crate::scenario::Item;
+use super::ast::{Atom, Condition, Conjunction, Literal, Pattern, Value};
+use crate::item::Item;
 use aspire_base::{Diagnostic, Diagnostics, FileId, SourceMap, Span};
 
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -480,4 +480,12 @@ fn to_value(p: &Pattern) -> Option<Value> {
         ),
         Pattern::Var(..) | Pattern::Anon(_) => return None,
     })
+}
+
+impl Value {
+    /// Reads a ground term printed as clingo prints it (`loc(book1,library)`); `None`
+    /// when `text` is not one.
+    pub fn parse(text: &str) -> Option<Value> {
+        ground(text)
+    }
 }

@@ -1,3 +1,6 @@
+//! The trigger conditions on small states: parsing with spans, the domain check's
+//! messages, and the candidates of a condition.
+
 use super::*;
 use crate::scenario::Item;
 use aspire_base::{Diagnostics, SourceMap};

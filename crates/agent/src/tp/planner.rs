@@ -112,7 +112,7 @@ fn call(
     // Branch-and-bound: core-guided search spends its time proving the plan-length
     // level's lower bound, which the growing horizons already give.
     let mut options = Options::default();
-    options.solve.opt_strategy = aspire_solve::OptStrategy::Bb;
+    options.solve.opt_strategy = aspire_engine::OptStrategy::Bb;
     let mut ctl = Control::with_symbols(options, knowledge.world_symbols.clone());
     ctl.add_ast(&knowledge.world);
     ctl.add_text("domain/tp.lp", TP_LP);

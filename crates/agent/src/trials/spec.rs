@@ -33,9 +33,9 @@
 //! types and the ranges of numbers, and keeps the span of every string for the checks
 //! against the domain.
 
-use crate::Controller;
-use crate::scenario::{DomainRef, Item, inner_span, item};
-use crate::triggers::{self, RawWhen, Trigger};
+use crate::item::{Item, inner_span, item};
+use crate::scenario::{Controller, DomainRef};
+use crate::trigger::{self, RawWhen, Trigger};
 use aspire_base::{Diagnostic, Diagnostics, FileId, SourceMap, Span};
 use serde::Deserialize;
 use std::collections::BTreeMap;
@@ -282,7 +282,7 @@ pub fn parse_spec(
             choice
                 .get_ref()
                 .iter()
-                .map(|alt| triggers::when_items(file, alt))
+                .map(|alt| trigger::when_items(file, alt))
                 .collect()
         })
         .collect();
@@ -322,7 +322,7 @@ pub fn parse_spec(
         };
         let mut events = Vec::new();
         for e in &s.event {
-            let options = triggers::Options {
+            let options = trigger::Options {
                 chance: e.chance.as_ref().map(|c| (*c.get_ref(), span_of(file, c))),
                 pick: e
                     .pick
@@ -330,7 +330,7 @@ pub fn parse_spec(
                     .map(|p| (p.get_ref().clone(), inner_span(file, p))),
                 spares_agent: e.spares_agent.unwrap_or(false),
             };
-            let when = triggers::when_items(file, &e.when);
+            let when = trigger::when_items(file, &e.when);
             if let Some(t) = Trigger::parse(when, item(file, &e.action), options, sources, diags) {
                 events.push(t);
             }
