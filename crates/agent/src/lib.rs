@@ -12,6 +12,9 @@
 //! - [`control_loop`]: observe, interpret, intend, attempt, record, until `finish`,
 //!   with
 //!   - [`world`]: the world simulator, its transitions computed by the engine;
+//!   - [`triggers`]: exogenous events that happen when a [`condition`] on the
+//!     world's state and the agent's attempted action holds, drawn from a seeded
+//!     [`rng`];
 //!   - [`history`]: `obs`, `hpd`, `attempt` and the recorded activities, as symbols,
 //!     handed to the reasoner as ground facts;
 //!   - [`reasoner`]: one reasoning step (diagnosis and intended action in one optimal
@@ -21,6 +24,8 @@
 //! - [`stepper`]: the same loop with the world taken out — an [`stepper::Agent`] that
 //!   its caller (a robot's control node) feeds observations and asks for the next
 //!   action;
+//! - [`tp`]: the traditional planner, the baseline of the trials: plan, execute,
+//!   replan only when an action fails (`controller = "tp"`);
 //! - [`trace`]: the trace (each step's actions, observations, diagnosis, beliefs and
 //!   measurements), readable and as JSON lines;
 //! - [`terms`]: ground terms across the symbol tables of the run, the world and the
@@ -41,6 +46,7 @@
 //! ]);
 //! ```
 
+pub mod condition;
 pub mod control_loop;
 pub mod corridor;
 pub mod domain;
@@ -48,19 +54,25 @@ mod error;
 pub mod history;
 pub mod incremental;
 pub mod initial;
+pub mod item;
 pub mod one_shot;
 pub mod reasoner;
+pub mod rng;
 pub mod scenario;
 pub mod sensors;
 pub mod signature;
 pub mod stepper;
 pub mod terms;
+pub mod tp;
 pub mod trace;
+pub mod trials;
+pub mod trigger;
+pub mod triggers;
 pub mod world;
 
 pub use error::{Error, WorldFailure};
 pub use reasoner::Config;
-pub use scenario::{ReadFile, no_files};
+pub use scenario::{Controller, ReadFile, no_files};
 pub use trace::{Actor, Outcome, StepStats, Trace, TraceStep, Warning};
 
 use aspire_base::{Diagnostics, SourceMap};
@@ -169,6 +181,10 @@ fn run(
         Err(d) => return Err(Error::Input(Box::new((sources, d)))),
     };
     let mut diags = std::mem::take(&mut knowledge.warnings);
+    triggers::check(&scenario, &knowledge, &mut diags);
+    if diags.has_errors() {
+        return Err(Error::Input(Box::new((sources, diags))));
+    }
     initial::check(&scenario, &knowledge, &mut diags)?;
     if diags.has_errors() {
         return Err(Error::Input(Box::new((sources, diags))));
@@ -180,7 +196,7 @@ fn run(
             line: d.render_plain(&sources).trim_end().to_string(),
         })
         .collect();
-    match control_loop::run_with(&scenario, &knowledge, config) {
+    match run_compiled(&scenario, &knowledge, config) {
         Ok(mut t) => {
             t.warnings = warnings;
             Ok(t)
@@ -194,5 +210,19 @@ fn run(
             Err(Error::Stopped { step, trace, error })
         }
         Err(e) => Err(e),
+    }
+}
+
+/// Runs a scenario whose knowledge is compiled, by the controller `config` names or
+/// else the scenario's: the intentional agent ([`control_loop`]) or the traditional
+/// planner ([`tp`]).
+pub fn run_compiled(
+    scenario: &scenario::Scenario,
+    knowledge: &domain::Knowledge,
+    config: &Config,
+) -> Result<Trace, Error> {
+    match config.controller.unwrap_or(scenario.controller) {
+        scenario::Controller::Ati => control_loop::run_with(scenario, knowledge, config),
+        scenario::Controller::Tp => tp::run(scenario, knowledge),
     }
 }

@@ -37,6 +37,21 @@ pub struct Transition {
     pub happened: Vec<bool>,
 }
 
+impl Transition {
+    /// The scripted events of a step (`events`, the transition's actions after the first,
+    /// the agent's or the controller's) that happened, and those that did not.
+    pub fn split_events(&self, events: Vec<String>) -> (Vec<String>, Vec<String>) {
+        let (done, not): (Vec<_>, Vec<_>) = events
+            .into_iter()
+            .zip(self.happened.iter().skip(1))
+            .partition(|(_, h)| **h);
+        (
+            done.into_iter().map(|(e, _)| e).collect(),
+            not.into_iter().map(|(e, _)| e).collect(),
+        )
+    }
+}
+
 impl<'k> World<'k> {
     /// The world in the given state (the true fluents); checks it against the domain's
     /// state constraints.
@@ -140,15 +155,7 @@ impl<'k> World<'k> {
         let impossible: BTreeSet<String> = if physical.is_empty() {
             BTreeSet::new()
         } else {
-            let (ctl, model) = self.solve(&base)?;
-            let model = model.ok_or(Error::World(WorldFailure::State))?;
-            let t = ctl.symbols();
-            model
-                .iter()
-                .filter_map(|&s| binary_at(t, s, "impossible"))
-                .filter(|(_, i)| *i == 0)
-                .map(|(a, _)| t.to_string(a))
-                .collect()
+            self.impossible()?
         };
         let mut happened: Vec<bool> = actions
             .iter()
@@ -192,6 +199,21 @@ impl<'k> World<'k> {
         }
         self.state = next;
         Ok(Transition { happened })
+    }
+
+    /// The physical actions (the agent's and exogenous) whose executability conditions
+    /// fail in the current state, printed.
+    pub fn impossible(&self) -> Result<BTreeSet<String>, Error> {
+        let base = self.state_facts() + "step(0..1).\n";
+        let (ctl, model) = self.solve(&base)?;
+        let model = model.ok_or(Error::World(WorldFailure::State))?;
+        let t = ctl.symbols();
+        Ok(model
+            .iter()
+            .filter_map(|&s| binary_at(t, s, "impossible"))
+            .filter(|(_, i)| *i == 0)
+            .map(|(a, _)| t.to_string(a))
+            .collect())
     }
 
     /// The world's program over the current state (`base`) with the actions that

@@ -108,7 +108,7 @@ in the input, 1 an error in the command line.
 
 /// The help of `aspire agent`.
 pub const AGENT: &str = "\
-usage: aspire agent run [--json] [--stats] [FILE.toml|DIR]...
+usage: aspire agent run [--json] [--stats] [--controller=ati|tp] [FILE.toml|DIR]...
 
 Runs scenarios of the intentional agent: each scenario file (or every *.toml of a
 directory, in name order) is run step by step; without paths, the six robot scenarios
@@ -116,10 +116,12 @@ of the built-in domain.
 
 Options:
 
-  --json     : print JSON lines (a start record, one record per step, a summary;
-               the schema is docs/agent-json.md)
-  --stats,-s : print the grounding and solving times and sizes of each step
-  --help,-h  : print this help and exit
+  --json         : print JSON lines (a start record, one record per step, a summary;
+                   the schema is docs/agent-json.md)
+  --stats,-s     : print the grounding and solving times and sizes of each step
+  --controller=C : who acts, whatever the scenarios say: ati (the intentional agent)
+                   or tp (the traditional planner)
+  --help,-h      : print this help and exit
 
 Reading the trace: a step is one line `step K ACTOR ACTION`, then
   observed    what the robot saw at step K, before the step's action (its sensor
@@ -137,6 +139,24 @@ world. Warnings about the scenario and its domain go to standard error.
 
 Exit codes: 0 every scenario ran, 65 an error in a scenario or its domain, 1 an error
 in the command line.
+";
+
+/// The help of `aspire agent trials`.
+pub const TRIALS: &str = "\
+usage: aspire agent trials [--csv FILE] [--svg FILE] [--jobs N] SPEC.toml
+
+Runs batch trials: every initial state of every scenario of the trial specification,
+once with each of its controllers (the intentional agent, ati, and the traditional
+planner, tp), in parallel on every core. Prints a summary table per scenario (the
+ratios of the two controllers' measures, averaged over the pairs, and their accuracy);
+docs/trials.md describes the specification and the measures.
+
+Options:
+
+  --csv FILE  : write one row per trial and controller to FILE
+  --svg FILE  : write a chart of the execution-unit ratios and accuracies to FILE
+  --jobs,-j N : run N threads (0: one per core) [0]
+  --help,-h   : print this help and exit
 ";
 
 /// The help of `aspire al`.

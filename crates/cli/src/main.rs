@@ -29,6 +29,7 @@ mod memory;
 mod output;
 mod run;
 mod solve;
+mod trials;
 mod verify;
 
 use aspire_base::{Diagnostics, SourceMap, Strings};
@@ -118,6 +119,11 @@ fn run_main() -> ExitCode {
             ExitCode::SUCCESS
         }
         args::Command::Agent(a) => run_agent(&a),
+        args::Command::TrialsHelp => {
+            out_text(help::TRIALS);
+            ExitCode::SUCCESS
+        }
+        args::Command::Trials(a) => trials::run(&a),
     }
 }
 
@@ -229,7 +235,10 @@ fn agent_error(e: aspire_agent::Error) -> (Option<Box<aspire_agent::Trace>>, Str
 /// files in name order).
 fn run_agent(args: &args::AgentArgs) -> ExitCode {
     let stats = args.stats;
-    let config = aspire_agent::Config::default();
+    let config = aspire_agent::Config {
+        controller: args.controller,
+        ..aspire_agent::Config::default()
+    };
     let mut runs: Vec<AgentRun> = Vec::new();
     if args.paths.is_empty() {
         for i in 0..aspire_agent::BUILTIN_SCENARIOS.len() {
