@@ -162,6 +162,7 @@ pub(crate) fn run(
     s.models = total_models;
     s.calls = calls;
     s.interrupt = interrupt;
+    s.winner = ctl.solver().map_or(0, |solver| solver.winner());
     s.times = Times {
         total: time,
         solve: time,

@@ -90,6 +90,7 @@ pub fn options(args: &Args, consts: Vec<(String, String)>) -> Options {
         },
         domain: search.heuristic == Some(args::Heuristic::Domain),
         dom_mod: search.dom_mod.flatten(),
+        threads: args.threads as usize,
         ..SolveConfig::default()
     };
     let ground = aspire_ground::Config {
@@ -383,8 +384,12 @@ fn clasp_input(
 
 /// Runs the mode an invocation asks for.
 pub fn run(args: &Args, start: Instant) -> ExitCode {
-    if args.threads > 1 {
-        eout!("*** Warn : (aspire): parallel solving is not yet implemented; using one thread");
+    let cpus = std::thread::available_parallelism().map_or(1, |n| n.get());
+    if args.threads as usize > cpus {
+        eout!(
+            "*** Warn : (aspire): Oversubscription: #Threads={} exceeds logical CPUs={cpus}.",
+            args.threads
+        );
     }
     match args.mode {
         Mode::Clingo => clingo(args, start),

@@ -296,6 +296,7 @@ pub(crate) fn solve_and_print(
     let solve_time = solve_start.elapsed().as_secs_f64();
     let mut s = summary_of(&summary, costs_shown, optimize, optn);
     s.interrupt = interrupt;
+    s.winner = ctl.solver().map_or(0, |solver| solver.winner());
     s.consequences = p.consequences.map(|(k, open)| {
         let name = if args.enum_mode == args::EnumMode::Brave {
             "Brave"

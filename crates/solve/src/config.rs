@@ -120,6 +120,10 @@ pub struct SolveConfig {
     /// With `domain`, a modifier for every atom of a class that no directive modifies
     /// (`--dom-mod`). [default: none]
     pub dom_mod: Option<(DefaultModifier, AtomPick)>,
+    /// Solver threads of the compete portfolio (`-t N`, `portfolio.rs`); 1 solves with
+    /// one thread, deterministically. Read when the solver is built. [default: 1]
+    /// [range: 1..=64]
+    pub threads: usize,
 }
 
 impl Default for SolveConfig {
@@ -136,6 +140,7 @@ impl Default for SolveConfig {
             consequence_atoms: None,
             domain: false,
             dom_mod: None,
+            threads: 1,
         }
     }
 }

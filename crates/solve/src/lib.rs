@@ -18,6 +18,7 @@
 //! - `objective`, `minimize`, `optimize`: priority levels, the branch-and-bound
 //!   propagator, core-guided OLL, optimal-model enumeration;
 //! - `subset`: ⊆-minimal models over an atom set;
+//! - `portfolio`: `-t N` in compete mode, N differently configured solvers racing;
 //! - `solver`: the public [`Solver`].
 //!
 //! See [`Solver`] for an example.
@@ -35,6 +36,7 @@ mod minimize;
 mod model;
 mod objective;
 mod optimize;
+mod portfolio;
 mod solver;
 mod subset;
 mod translate;

@@ -145,6 +145,10 @@ pub struct Solver {
     pub(crate) acyclicity: Option<PropId>,
     /// The atoms the domain heuristic modifies (`domain.rs`).
     pub(crate) domain_atoms: crate::domain::DomainAtoms,
+    /// The other threads of a compete portfolio (`portfolio.rs`); empty with one thread.
+    pub(crate) workers: Vec<Solver>,
+    /// The thread that settled the last solve call (0 for this solver).
+    pub(crate) winner: usize,
 }
 
 impl std::fmt::Debug for Solver {
@@ -157,10 +161,19 @@ impl std::fmt::Debug for Solver {
 
 impl Solver {
     /// Translates `program` for solving with `config`.
+    /// With `config.threads` above 1 the program is translated once for each thread of
+    /// the portfolio (`portfolio.rs`), in parallel.
     pub fn new(program: &GroundProgram, config: &SolveConfig) -> Result<Solver, SolveError> {
-        let mut s = Solver::empty(config);
-        s.translate(program)?;
-        Ok(s)
+        let first = || {
+            let mut s = Solver::empty(config);
+            s.translate(program)?;
+            Ok(s)
+        };
+        if config.threads > 1 {
+            crate::portfolio::build(program, config, first)
+        } else {
+            first()
+        }
     }
 
     /// [`Solver::new`] in the memory of `old`, which is dropped (its per-literal and
@@ -172,18 +185,25 @@ impl Solver {
         config: &SolveConfig,
         old: Solver,
     ) -> Result<Solver, SolveError> {
-        let mut s = Solver::empty_with(config, old.sat.into_spare());
-        let mut supports = old.supports;
-        for l in &mut supports {
-            l.clear();
+        let first = move || {
+            let mut s = Solver::empty_with(config, old.sat.into_spare());
+            let mut supports = old.supports;
+            for l in &mut supports {
+                l.clear();
+            }
+            supports.extend(old.spare_supports);
+            s.spare_supports = supports;
+            let mut bodies = old.bodies;
+            bodies.clear();
+            s.bodies = bodies;
+            s.translate(program)?;
+            Ok(s)
+        };
+        if config.threads > 1 {
+            crate::portfolio::build(program, config, first)
+        } else {
+            first()
         }
-        supports.extend(old.spare_supports);
-        s.spare_supports = supports;
-        let mut bodies = old.bodies;
-        bodies.clear();
-        s.bodies = bodies;
-        s.translate(program)?;
-        Ok(s)
     }
 
     /// A solver without atoms.
@@ -222,18 +242,26 @@ impl Solver {
             time_limit: None,
             acyclicity: None,
             domain_atoms: Default::default(),
+            workers: Vec::new(),
+            winner: 0,
         }
     }
 
     /// Adds a further program step. Atoms keep their numbers; new atoms may appear;
     /// atoms of earlier steps may only receive rules while they are external.
     pub fn add_program(&mut self, delta: &GroundProgram) -> Result<(), SolveError> {
+        for w in &mut self.workers {
+            w.translate(delta)?;
+        }
         self.translate(delta)
     }
 
     /// Sets the value of an external atom (`Release` makes it a normal atom for good:
     /// false unless a rule derives it). Non-external atoms are ignored.
     pub fn assign_external(&mut self, atom: Atom, value: ExternalValue) {
+        for w in &mut self.workers {
+            w.assign_external(atom, value);
+        }
         let a = atom.get() as usize;
         if a >= self.atom_state.len() {
             return;
@@ -251,7 +279,20 @@ impl Solver {
     }
     /// Changes the options of later solve calls (the core options are kept).
     pub fn set_config(&mut self, config: &SolveConfig) {
+        for w in &mut self.workers {
+            w.set_config(config);
+        }
         self.config = config.clone();
+    }
+
+    /// The number of threads of the portfolio (1 without one).
+    pub fn threads(&self) -> usize {
+        self.workers.len() + 1
+    }
+    /// The thread (from 0) that settled the last solve call: the first to answer when
+    /// the portfolio raced, else 0.
+    pub fn winner(&self) -> usize {
+        self.winner
     }
 
     /// A handle that interrupts solving when set to `true` (reset it before the next
@@ -262,6 +303,9 @@ impl Solver {
     /// Limits the time of each later solve call (of this solver: one call of
     /// [`Solver::solve`] may make many calls of the core, which share the limit).
     pub fn set_time_limit(&mut self, limit: Option<std::time::Duration>) {
+        for w in &mut self.workers {
+            w.set_time_limit(limit);
+        }
         self.time_limit = limit;
     }
 
@@ -271,8 +315,24 @@ impl Solver {
             .set_deadline(self.time_limit.map(|t| std::time::Instant::now() + t));
     }
 
-    /// Sizes and search counters.
+    /// Sizes and search counters (the search counters summed over the threads of a
+    /// portfolio, as clasp sums them).
     pub fn stats(&self) -> SolveStats {
+        let mut total = self.own_stats();
+        for w in &self.workers {
+            let st = w.own_stats();
+            total.choices += st.choices;
+            total.domain_choices += st.domain_choices;
+            total.conflicts += st.conflicts;
+            total.restarts += st.restarts;
+            total.learnt += st.learnt;
+            total.propagations += st.propagations;
+        }
+        total
+    }
+
+    /// The sizes and counters of this thread.
+    fn own_stats(&self) -> SolveStats {
         let st = self.sat.stats();
         SolveStats {
             atoms: (self.atom_lit.len() - 1) as u64,
@@ -290,7 +350,8 @@ impl Solver {
         }
     }
 
-    /// The counters of the CDCL core (more detailed than [`Solver::stats`]).
+    /// The counters of the CDCL core (more detailed than [`Solver::stats`]; of thread 0
+    /// of a portfolio).
     pub fn core_stats(&self) -> &aspire_cdcl::Stats {
         self.sat.stats()
     }
@@ -378,6 +439,20 @@ impl Solver {
         assumptions: &[AtomLit],
         on_model: &mut dyn FnMut(&Model) -> bool,
     ) -> SolveSummary {
+        self.winner = 0;
+        let optimize = !self.objective.is_empty() && self.config.opt_mode != OptMode::Ignore;
+        if !self.workers.is_empty() && crate::portfolio::competes(&self.config, optimize) {
+            return self.compete(assumptions, optimize, on_model);
+        }
+        self.solve_alone(assumptions, on_model)
+    }
+
+    /// [`Solver::solve`] with this thread only.
+    pub(crate) fn solve_alone(
+        &mut self,
+        assumptions: &[AtomLit],
+        on_model: &mut dyn FnMut(&Model) -> bool,
+    ) -> SolveSummary {
         self.start_deadline();
         let lits = self.assumption_lits(assumptions);
         let optimize = !self.objective.is_empty() && self.config.opt_mode != OptMode::Ignore;
@@ -418,6 +493,7 @@ impl Solver {
         assumptions: &[AtomLit],
         on_model: &mut dyn FnMut(&Model) -> bool,
     ) -> SolveSummary {
+        self.winner = 0;
         self.start_deadline();
         let lits = self.assumption_lits(assumptions);
         self.subset_minimal(atoms, &lits, on_model)

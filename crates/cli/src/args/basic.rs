@@ -219,8 +219,8 @@ pub(crate) fn parallel_mode(a: &mut Args, v: &str) -> Result<(), Bad> {
 }
 
 /// `--share`, `--distribute`, `--integrate`, `--global-restarts`: they configure how
-/// parallel solvers cooperate; aspire, like clingo with one thread, has none to
-/// configure. The value is checked as clingo checks it.
+/// parallel solvers cooperate; aspire's portfolio threads share nothing, so there is
+/// nothing to configure. The value is checked as clingo checks it.
 pub(crate) fn parallel_only(
     v: &str,
     check: impl FnOnce(&mut Tokens<'_>) -> Option<()>,

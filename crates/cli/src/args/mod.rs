@@ -230,7 +230,7 @@ pub struct Args {
     pub verify: bool,
     /// `--cr-mode` (ours).
     pub cr_mode: CrMode,
-    /// `-t`/`--parallel-mode` thread count (aspire searches with one thread).
+    /// `-t`/`--parallel-mode` thread count: the threads of the compete portfolio.
     pub threads: u32,
     /// `--help[=n]`, when given.
     pub help: Option<u8>,

@@ -111,7 +111,7 @@ pub(crate) const CLINGO: Table<Args> = Table {
             "<arg>",
             "Configure physical sharing of constraints [auto]\n\
             <arg>: {auto|problem|learnt|all}\n  \
-            (no effect: aspire runs one solver, as clingo with -t 1)",
+            (no effect: aspire's portfolio threads share nothing)",
         ),
         no("learn-explicit", Flag, |_, _| {
             refuse("learning always uses aspire's implication graph")
@@ -159,7 +159,8 @@ pub(crate) const CLINGO: Table<Args> = Table {
                 "<arg>",
                 "Run parallel search with given number of threads\n\
                 <arg>: <n {1..64}>[,<mode {compete|split}>]\n  \
-                (not yet implemented: aspire searches with one thread and says so)",
+                compete: <n> differently configured solvers race (split runs\n  \
+                as compete); see docs/cli.md for what runs in parallel",
             ),
         o("global-restarts", Required, |_, v| {
             b::parallel_only(v, |t| {
@@ -172,7 +173,7 @@ pub(crate) const CLINGO: Table<Args> = Table {
             SOLVING,
             "<X>",
             "Configure global restart policy\n  \
-            (no effect: aspire runs one solver, as clingo with -t 1)",
+            (no effect: aspire's portfolio threads share nothing)",
         ),
         o("distribute", Required, |_, v| {
             b::parallel_only(v, |t| {
@@ -193,7 +194,7 @@ pub(crate) const CLINGO: Table<Args> = Table {
             SOLVING,
             "<arg>",
             "Configure nogood distribution [conflict,global,4]\n  \
-            (no effect: aspire runs one solver, as clingo with -t 1)",
+            (no effect: aspire's portfolio threads share nothing)",
         ),
         o("integrate", Required, |_, v| {
             b::parallel_only(v, |t| {
@@ -208,7 +209,7 @@ pub(crate) const CLINGO: Table<Args> = Table {
             SOLVING,
             "<arg>",
             "Configure nogood integration [gp]\n  \
-            (no effect: aspire runs one solver, as clingo with -t 1)",
+            (no effect: aspire's portfolio threads share nothing)",
         ),
         a("enum-mode", 'e', Required, b::enum_mode)
             .support(Mapped)

@@ -128,6 +128,9 @@ pub struct Summary {
     pub optimal: u64,
     /// Number of solve calls.
     pub calls: u64,
+    /// The thread of the portfolio that settled the last solve call (`Winner`, with
+    /// `-t N`).
+    pub winner: usize,
     /// The times.
     pub times: Times,
     /// Statistics for `--stats`: text lines and the JSON tree.
@@ -148,6 +151,8 @@ pub struct Printer {
     format: Format,
     quiet: Quiet,
     verbose: u32,
+    /// Solver threads (`-t N`): above 1 the summary has clasp's `Threads` line.
+    threads: u32,
     ifs: char,
     json: JsonWriter<io::BufWriter<io::Stdout>>,
     /// The base of model times (the start of the first solve call).
@@ -177,6 +182,7 @@ impl Printer {
             } else {
                 args.verbose
             },
+            threads: args.threads,
             ifs: args.ifs,
             json: JsonWriter::new(io::BufWriter::with_capacity(1 << 16, io::stdout())),
             start: None,
@@ -368,7 +374,8 @@ impl Printer {
             Format::Text | Format::Competition => {
                 let comp = self.format == Format::Competition;
                 let (c, verbose) = (self.comment(), self.verbose);
-                text::summary(self.out(), s, comp, c, verbose)?;
+                let threads = self.threads;
+                text::summary(self.out(), s, comp, c, verbose, threads)?;
                 if let Some((lines, _)) = &s.stats {
                     text::stats(self.out(), lines, c)?;
                 }
@@ -378,7 +385,7 @@ impl Printer {
                 let status = s.status.unwrap_or(Status::Unknown);
                 self.json.string("Result", status.as_str())?;
                 if self.verbose > 0 {
-                    stats::json_summary(&mut self.json, s)?;
+                    stats::json_summary(&mut self.json, s, self.threads)?;
                 }
                 if let Some((_, tree)) = &s.stats {
                     stats::json_tree(&mut self.json, "Stats", tree)?;

@@ -21,7 +21,11 @@ pub enum StatValue {
 }
 
 /// `Models`, `Calls` and `Time` of the JSON document (after `Result`).
-pub(super) fn json_summary<W: Write>(j: &mut JsonWriter<W>, s: &Summary) -> io::Result<()> {
+pub(super) fn json_summary<W: Write>(
+    j: &mut JsonWriter<W>,
+    s: &Summary,
+    threads: u32,
+) -> io::Result<()> {
     let status = s.status.unwrap_or(Status::Unknown);
     if let Some(i) = s.interrupt {
         let key = match i {
@@ -56,7 +60,12 @@ pub(super) fn json_summary<W: Write>(j: &mut JsonWriter<W>, s: &Summary) -> io::
     j.real("Model", s.times.model)?;
     j.real("Unsat", s.times.unsat)?;
     j.real("CPU", s.times.cpu)?;
-    j.pop()
+    j.pop()?;
+    if threads > 1 {
+        j.uint("Threads", u64::from(threads))?;
+        j.uint("Winner", s.winner as u64)?;
+    }
+    Ok(())
 }
 
 /// Writes `tree` under key `key`.

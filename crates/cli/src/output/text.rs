@@ -65,6 +65,7 @@ pub(super) fn summary(
     comp: bool,
     c: &str,
     verbose: u32,
+    threads: u32,
 ) -> io::Result<()> {
     let status = s.status.unwrap_or(Status::Unknown);
     let result = match (comp, status) {
@@ -124,6 +125,13 @@ pub(super) fn summary(
             "Time", tm.total, tm.solve, tm.model, tm.unsat
         );
         let _ = writeln!(t, "{c}{:<w$}: {:.3}s", "CPU Time", tm.cpu);
+        if threads > 1 {
+            let _ = writeln!(
+                t,
+                "{c}{:<w$}: {threads:<8} (Winner: {})",
+                "Threads", s.winner
+            );
+        }
     }
     out.write_all(t.as_bytes())
 }
