@@ -470,17 +470,30 @@ impl Solver {
             EnumMode::Brave | EnumMode::Cautious
                 if optimize && matches!(self.config.opt_mode, OptMode::Opt | OptMode::OptN) =>
             {
-                self.optimal_consequences(&lits, on_model)
+                let summary = self.optimal_consequences(&lits, on_model);
+                self.release_level_acts();
+                summary
             }
             EnumMode::Brave | EnumMode::Cautious => self.consequences(&lits, on_model),
             EnumMode::Models if optimize => {
                 // The optimiser's cardinality constraints serve this call only.
                 self.sat.begin_temporary();
                 let summary = self.optimize(&lits, on_model);
+                self.release_level_acts();
                 self.sat.end_temporary();
                 summary
             }
             EnumMode::Models => self.enumerate(&lits, self.config.models, None, on_model),
+        }
+    }
+
+    /// Fixes the activation literals of level optima that a call left behind (one that
+    /// ended early: a completed optimisation releases them itself), so that no later
+    /// call decides on them. They occur in learnt clauses only negatively (each only
+    /// activates its constraint), so fixing them false keeps those clauses sound.
+    fn release_level_acts(&mut self) {
+        for act in std::mem::take(&mut self.opt_acts) {
+            self.sat.add_clause(&[!act]);
         }
     }
 
