@@ -2,6 +2,10 @@
 """Records clingo 5.8.3's behaviour on the invocations of tests/cli/cases.txt.
 
     python3 tests/cli/record.py [CLINGO_MAIN]
+    ASPIRE_RECORD_ONLY=output/threads python3 tests/cli/record.py
+
+With ASPIRE_RECORD_ONLY=PREFIX only the cases whose name starts with PREFIX are run
+again; the others keep their record from clingo.json.
 
 CLINGO_MAIN is a script that runs clingo's real main (program name `clingo`, clingo's
 exit codes), by default $ASPIRE_SHARED/conformance/clingo_main.py with ASPIRE_SHARED
@@ -75,12 +79,22 @@ def main():
     )
     if not os.path.isfile(clingo_main):
         sys.exit(f"no clingo main at {clingo_main} (give its path or set ASPIRE_SHARED)")
+    path = os.path.join(ROOT, "tests", "cli", "clingo.json")
+    only = os.environ.get("ASPIRE_RECORD_ONLY")
+    old = {}
+    if only is not None:
+        with open(path, encoding="utf-8") as f:
+            old = {r["name"]: r for r in json.load(f)}
     records = []
     for name, mode, args in cases(os.path.join(ROOT, "tests", "cli", "cases.txt")):
+        kept = old.get(name)
+        if only is not None and not name.startswith(only) and kept and kept["args"] == args:
+            records.append({**kept, "compare": mode})
+            continue
         r = run(clingo_main, mode, args)
         records.append({"name": name, "compare": mode, "args": args, **r})
         print(f"{name}: exit {r['code']}", file=sys.stderr)
-    with open(os.path.join(ROOT, "tests", "cli", "clingo.json"), "w", encoding="utf-8") as f:
+    with open(path, "w", encoding="utf-8") as f:
         json.dump(records, f, indent=1, ensure_ascii=False)
         f.write("\n")
     print(f"{len(records)} cases recorded", file=sys.stderr)

@@ -5,7 +5,8 @@
 //!
 //! Both sides are masked first: the program name and version (`clingo version 5.8.3`,
 //! `(clingo)`, `'<clingo>'`), every time (`Answer: 1 (Time: …)`, the `Time` and `CPU
-//! Time` lines, `-V2`'s phase times, the JSON time keys), and the order of atoms within
+//! Time` lines, `-V2`'s phase times, the JSON time keys), the winning thread of `-t N`
+//! (`Winner`), and the order of atoms within
 //! a model (clingo's follows its output table, aspire's its own). Then each case's mode
 //! decides what must be equal:
 //!
@@ -202,6 +203,10 @@ fn mask(text: &str) -> String {
         if let Some(i) = l.find("(Time: ") {
             l = format!("{}(Time: T)", &l[..i]);
         }
+        // The thread that wins a race of `-t N` depends on the machine's timing.
+        if let Some(i) = l.find("(Winner: ") {
+            l = format!("{}(Winner: K)", &l[..i]);
+        }
         let body = l.strip_prefix("% ").unwrap_or(&l).to_string();
         for key in ["Time ", "CPU Time", "Reading ", "Preprocessing"] {
             if body.starts_with(key)
@@ -220,6 +225,7 @@ fn mask(text: &str) -> String {
             "\"Model\":",
             "\"Unsat\":",
             "\"CPU\":",
+            "\"Winner\":",
         ] {
             let number = trimmed[key.len().min(trimmed.len())..]
                 .trim_start()
