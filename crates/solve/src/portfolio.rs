@@ -271,11 +271,9 @@ impl Race {
     fn summary(&self, optimize: bool) -> (usize, SolveSummary) {
         let best_costs = self.best.as_ref().map(|(c, _)| c.clone());
         if self.handler_stopped || self.winner.is_none() {
-            // Stopped before an answer: what was passed on is what there is.
-            let winner = self
-                .winner
-                .or(self.best.as_ref().map(|&(_, k)| k))
-                .unwrap_or(0);
+            // Stopped before an answer: what was passed on is what there is. No thread
+            // settled the call; clasp then names the thread count as the winner.
+            let winner = self.winner.unwrap_or(self.flags.len());
             let result = if self.reported > 0 {
                 Satisfiability::Sat
             } else {

@@ -290,7 +290,8 @@ impl Solver {
         self.workers.len() + 1
     }
     /// The thread (from 0) that settled the last solve call: the first to answer when
-    /// the portfolio raced, else 0.
+    /// the portfolio raced, else 0; [`Solver::threads`] when a race was stopped (a limit,
+    /// an interrupt) before any thread settled it, as clasp reports it.
     pub fn winner(&self) -> usize {
         self.winner
     }
