@@ -107,7 +107,8 @@ pub(crate) fn run(args: &TrialsArgs) -> ExitCode {
         n => n,
     };
     eout!(
-        "{runs} runs on {threads} threads in {:.1} s",
+        "{runs} runs on {threads} thread{} in {:.1} s",
+        if threads == 1 { "" } else { "s" },
         started.elapsed().as_secs_f64()
     );
     for (file, text) in [
