@@ -6,7 +6,7 @@
 //! on nothing else of the agent, so that the scenario format, the trigger conditions and
 //! the terms can all read items without reading each other.
 
-use aspire_base::{FileId, Span};
+use aspire_base::{Diagnostics, FileId, Span};
 use toml::Spanned;
 
 /// A string of the scenario (a fluent or an action) with its place in the file.
@@ -34,4 +34,30 @@ pub(crate) fn item(file: FileId, s: &Spanned<String>) -> Item {
         text: s.get_ref().trim().to_string(),
         span: inner_span(file, s),
     }
+}
+
+/// The span of a TOML value as written.
+pub(crate) fn span_of<T>(file: FileId, s: &Spanned<T>) -> Span {
+    let r = s.span();
+    Span::new(file, r.start as u32, r.end as u32)
+}
+
+/// The integer `v` if it is in `lo..=hi`; else an error at its place, and `lo`.
+pub(crate) fn in_range(
+    file: FileId,
+    v: &Spanned<i64>,
+    what: &str,
+    lo: i64,
+    hi: i64,
+    diags: &mut Diagnostics,
+) -> i64 {
+    let n = *v.get_ref();
+    if n < lo || n > hi {
+        diags.error(
+            span_of(file, v),
+            format!("{what} must be in {lo}..={hi}, not {n}"),
+        );
+        return lo;
+    }
+    n
 }

@@ -51,7 +51,7 @@
 //! fires at those steps.
 
 pub use crate::item::Item;
-use crate::item::{inner_span, item};
+use crate::item::{in_range, inner_span, item, span_of};
 use crate::trigger::Trigger;
 use aspire_base::{Diagnostic, Diagnostics, FileId, SourceMap, Span};
 use serde::Deserialize;
@@ -259,11 +259,7 @@ pub const DEFAULT_MAX_STEPS: u32 = 40;
 /// The largest `max_steps`.
 pub const MAX_MAX_STEPS: u32 = 1000;
 
-fn span_of<T>(file: FileId, s: &Spanned<T>) -> Span {
-    let r = s.span();
-    Span::new(file, r.start as u32, r.end as u32)
-}
-
+/// [`in_range`] for a bound that is never negative.
 fn bounded(
     file: FileId,
     v: &Spanned<i64>,
@@ -272,15 +268,7 @@ fn bounded(
     hi: i64,
     diags: &mut Diagnostics,
 ) -> u32 {
-    let n = *v.get_ref();
-    if n < lo || n > hi {
-        diags.error(
-            span_of(file, v),
-            format!("{what} must be in {lo}..={hi}, not {n}"),
-        );
-        return lo.max(0) as u32;
-    }
-    n as u32
+    in_range(file, v, what, lo.max(0), hi, diags) as u32
 }
 
 /// The step of an event, report or request: in `0..=max_steps`, or an error that says

@@ -33,7 +33,7 @@
 //! types and the ranges of numbers, and keeps the span of every string for the checks
 //! against the domain.
 
-use crate::item::{Item, inner_span, item};
+use crate::item::{Item, in_range, inner_span, item, span_of};
 use crate::scenario::{Controller, DomainRef};
 use crate::trigger::{self, RawWhen, Trigger};
 use aspire_base::{Diagnostic, Diagnostics, FileId, SourceMap, Span};
@@ -140,30 +140,6 @@ struct RawEvent {
     spares_agent: Option<bool>,
 }
 
-fn span_of<T>(file: FileId, s: &Spanned<T>) -> Span {
-    let r = s.span();
-    Span::new(file, r.start as u32, r.end as u32)
-}
-
-fn number(
-    file: FileId,
-    v: &Spanned<i64>,
-    what: &str,
-    lo: i64,
-    hi: i64,
-    diags: &mut Diagnostics,
-) -> i64 {
-    let n = *v.get_ref();
-    if n < lo || n > hi {
-        diags.error(
-            span_of(file, v),
-            format!("{what} must be in {lo}..={hi}, not {n}"),
-        );
-        return lo;
-    }
-    n
-}
-
 /// Reads a trial specification (`dir` resolves a `domain` path).
 pub fn parse_spec(
     sources: &SourceMap,
@@ -230,7 +206,7 @@ pub fn parse_spec(
     }
     let opt = |v: &Option<Spanned<i64>>, what, lo, hi, default: i64, diags: &mut Diagnostics| {
         v.as_ref()
-            .map_or(default, |v| number(file, v, what, lo, hi, diags))
+            .map_or(default, |v| in_range(file, v, what, lo, hi, diags))
     };
     let max_len = opt(
         &raw.max_len,
@@ -264,7 +240,7 @@ pub fn parse_spec(
         .costs
         .iter()
         .map(|(name, v)| {
-            let n = number(file, v, "a cost", 0, 1_000_000, diags) as u32;
+            let n = in_range(file, v, "a cost", 0, 1_000_000, diags) as u32;
             (name.clone(), (n, span_of(file, v)))
         })
         .collect();
@@ -299,7 +275,7 @@ pub fn parse_spec(
                 Initial::All
             }
             Some("sample") => match &s.trials {
-                Some(t) => Initial::Sample(number(file, t, "trials", 1, 1_000_000, diags) as u32),
+                Some(t) => Initial::Sample(in_range(file, t, "trials", 1, 1_000_000, diags) as u32),
                 None => {
                     diags.error(
                         span_of(file, &s.name),
