@@ -90,6 +90,15 @@ impl Solver {
         on_model: &mut dyn FnMut(&Model) -> bool,
     ) -> SolveSummary {
         let mut proj = self.projection_atoms();
+        // Decision flipping reports one model per assignment of the decision
+        // variables; the variables an earlier optimisation call left behind are not all
+        // fixed by the atoms, so the answer sets are enumerated projected onto the atoms
+        // then (each once; a reused solver is the multi-shot case). Within the call that
+        // adds them they are fixed by the atoms and the bound, and enumeration stays
+        // plain.
+        if proj.is_none() && self.enumerate_atoms {
+            proj = Some((1..self.atom_lit.len() as u32).map(Atom::new).collect());
+        }
         if let Some(p) = &mut proj {
             p.sort_unstable();
             p.dedup();

@@ -66,6 +66,7 @@ impl Solver {
             }
             if costs.is_some() {
                 let act = self.sat.new_var().pos();
+                self.opt_vars = true;
                 self.bound_act = Some(act);
                 if let Some(p) = self.sat.propagator_mut::<MinimizeProp>(id) {
                     p.set_act(act);
@@ -395,6 +396,7 @@ impl Solver {
             };
             let cost = m.costs[k] - self.objective.levels[k].offset;
             let act = self.sat.new_var().pos();
+            self.opt_vars = true;
             let terms: Vec<(Lit, i64)> = self.objective.levels[k]
                 .lits
                 .iter()
@@ -497,6 +499,7 @@ impl Solver {
     /// `o ↔ (Σ members ≥ j)` as a fresh literal.
     fn card_output(&mut self, members: &[Lit], j: usize) -> Lit {
         let o = self.sat.new_var().pos();
+        self.opt_vars = true;
         let terms: Vec<(Lit, i64)> = members.iter().map(|&l| (l, 1)).collect();
         self.sat
             .add_weight_constraint(&terms, j as i64, Reification::Equivalent(o));

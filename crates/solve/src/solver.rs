@@ -138,6 +138,12 @@ pub struct Solver {
     pub(crate) opt_acts: Vec<Lit>,
     /// The activation literal of the current minimize bound.
     pub(crate) bound_act: Option<Lit>,
+    /// Whether an optimisation call has added variables that no rule defines (bound
+    /// activations, the outputs of core-guided cardinality constraints).
+    pub(crate) opt_vars: bool,
+    /// Whether this call's enumeration projects onto the atoms: when an earlier call
+    /// added [`opt_vars`](Solver::opt_vars) (see `enumerate`).
+    pub(crate) enumerate_atoms: bool,
     /// The time limit of each public solve call.
     pub(crate) time_limit: Option<std::time::Duration>,
     /// The acyclicity propagator of the `#edge` directives (`edge.rs`), once there are
@@ -239,6 +245,8 @@ impl Solver {
             consequence_acts: Vec::new(),
             opt_acts: Vec::new(),
             bound_act: None,
+            opt_vars: false,
+            enumerate_atoms: false,
             time_limit: None,
             acyclicity: None,
             domain_atoms: Default::default(),
@@ -455,6 +463,7 @@ impl Solver {
         on_model: &mut dyn FnMut(&Model) -> bool,
     ) -> SolveSummary {
         self.start_deadline();
+        self.enumerate_atoms = self.opt_vars;
         let lits = self.assumption_lits(assumptions);
         let optimize = !self.objective.is_empty() && self.config.opt_mode != OptMode::Ignore;
         if optimize {
@@ -509,6 +518,7 @@ impl Solver {
     ) -> SolveSummary {
         self.winner = 0;
         self.start_deadline();
+        self.enumerate_atoms = self.opt_vars;
         let lits = self.assumption_lits(assumptions);
         self.subset_minimal(atoms, &lits, on_model)
     }
