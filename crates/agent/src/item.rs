@@ -6,7 +6,7 @@
 //! on nothing else of the agent, so that the scenario format, the trigger conditions and
 //! the terms can all read items without reading each other.
 
-use aspire_base::{Diagnostics, FileId, Span};
+use aspire_base::{Diagnostic, Diagnostics, FileId, Span};
 use toml::Spanned;
 
 /// A string of the scenario (a fluent or an action) with its place in the file.
@@ -60,4 +60,26 @@ pub(crate) fn in_range(
         return lo;
     }
     n
+}
+
+/// `text` (file `file`) read as a `T`, or an error at the place TOML names,
+/// `invalid {what}: …`.
+pub(crate) fn from_toml<T: serde::de::DeserializeOwned>(
+    text: &str,
+    file: FileId,
+    what: &str,
+    diags: &mut Diagnostics,
+) -> Option<T> {
+    match toml::from_str(text) {
+        Ok(r) => Some(r),
+        Err(e) => {
+            let span = e
+                .span()
+                .map(|r| Span::new(file, r.start as u32, r.end.max(r.start + 1) as u32))
+                .unwrap_or(Span::new(file, 0, 0));
+            let msg = e.message().trim().to_string();
+            diags.push(Diagnostic::error(span, format!("invalid {what}: {msg}")));
+            None
+        }
+    }
 }

@@ -51,9 +51,9 @@
 //! fires at those steps.
 
 pub use crate::item::Item;
-use crate::item::{in_range, inner_span, item, span_of};
+use crate::item::{from_toml, in_range, inner_span, item, span_of};
 use crate::trigger::Trigger;
-use aspire_base::{Diagnostic, Diagnostics, FileId, SourceMap, Span};
+use aspire_base::{Diagnostics, FileId, SourceMap, Span};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 use toml::Spanned;
@@ -317,18 +317,7 @@ pub fn parse_scenario(
     diags: &mut Diagnostics,
 ) -> Option<Scenario> {
     let text = &sources.file(file).text;
-    let raw: RawScenario = match toml::from_str(text) {
-        Ok(r) => r,
-        Err(e) => {
-            let span = e
-                .span()
-                .map(|r| Span::new(file, r.start as u32, r.end.max(r.start + 1) as u32))
-                .unwrap_or(Span::new(file, 0, 0));
-            let msg = e.message().trim().to_string();
-            diags.push(Diagnostic::error(span, format!("invalid scenario: {msg}")));
-            return None;
-        }
-    };
+    let raw: RawScenario = from_toml(text, file, "scenario", diags)?;
     let max_len = raw.max_len.as_ref().map_or(DEFAULT_MAX_LEN, |v| {
         bounded(file, v, "max_len", 1, 64, diags)
     });

@@ -33,10 +33,10 @@
 //! types and the ranges of numbers, and keeps the span of every string for the checks
 //! against the domain.
 
-use crate::item::{Item, in_range, inner_span, item, span_of};
+use crate::item::{Item, from_toml, in_range, inner_span, item, span_of};
 use crate::scenario::{Controller, DomainRef};
 use crate::trigger::{self, RawWhen, Trigger};
-use aspire_base::{Diagnostic, Diagnostics, FileId, SourceMap, Span};
+use aspire_base::{Diagnostics, FileId, SourceMap, Span};
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -148,21 +148,7 @@ pub fn parse_spec(
     diags: &mut Diagnostics,
 ) -> Option<Spec> {
     let text = &sources.file(file).text;
-    let raw: RawSpec = match toml::from_str(text) {
-        Ok(r) => r,
-        Err(e) => {
-            let span = e
-                .span()
-                .map(|r| Span::new(file, r.start as u32, r.end.max(r.start + 1) as u32))
-                .unwrap_or(Span::new(file, 0, 0));
-            let msg = e.message().trim().to_string();
-            diags.push(Diagnostic::error(
-                span,
-                format!("invalid trial specification: {msg}"),
-            ));
-            return None;
-        }
-    };
+    let raw: RawSpec = from_toml(text, file, "trial specification", diags)?;
     let domain_span = inner_span(file, &raw.domain);
     let domain = match raw.domain.get_ref().as_str() {
         "robot" => DomainRef::Robot,
