@@ -30,31 +30,40 @@ pub(crate) struct Objective {
 }
 
 impl Objective {
-    /// Adds `w·l` at `priority`.
-    pub(crate) fn add(&mut self, priority: i32, l: Lit, w: i64) {
+    /// Adds the weighted literals `(priority, l, w)` (`w·l` at `priority`), then merges
+    /// each level once. Merging after each literal would sort a level per literal:
+    /// quadratic in the soft literals of a program, and the agent's programs have
+    /// hundreds of thousands.
+    pub(crate) fn add_all(&mut self, lits: impl IntoIterator<Item = (i32, Lit, i64)>) {
         self.version += 1;
-        let i = match self.levels.iter().position(|lv| lv.priority == priority) {
-            Some(i) => i,
-            None => {
-                self.levels.push(Level {
-                    priority,
-                    ..Level::default()
-                });
-                self.levels.sort_by_key(|lv| std::cmp::Reverse(lv.priority));
-                self.levels
-                    .iter()
-                    .position(|lv| lv.priority == priority)
-                    .expect("level was just added")
+        let mut touched = vec![false; self.levels.len()];
+        for (priority, l, w) in lits {
+            let i = match self.levels.iter().position(|lv| lv.priority == priority) {
+                Some(i) => i,
+                None => {
+                    self.levels.push(Level {
+                        priority,
+                        ..Level::default()
+                    });
+                    touched.push(false);
+                    self.levels.len() - 1
+                }
+            };
+            touched[i] = true;
+            let lv = &mut self.levels[i];
+            if w < 0 {
+                lv.offset += w;
+                lv.lits.push((!l, -w));
+            } else if w > 0 {
+                lv.lits.push((l, w));
             }
-        };
-        let lv = &mut self.levels[i];
-        if w < 0 {
-            lv.offset += w;
-            lv.lits.push((!l, -w));
-        } else if w > 0 {
-            lv.lits.push((l, w));
         }
-        normalize(lv);
+        for (lv, touched) in self.levels.iter_mut().zip(touched) {
+            if touched {
+                normalize(lv);
+            }
+        }
+        self.levels.sort_by_key(|lv| std::cmp::Reverse(lv.priority));
     }
 
     /// Drops the literals whose value is fixed (`value` gives `Some` for them): a true

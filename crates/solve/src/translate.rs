@@ -468,11 +468,14 @@ impl Solver {
         // Acyclicity of the `#edge` directives (`edge.rs`).
         self.add_edges(p);
         // Minimize statements, projection, assumptions.
+        let mut soft = Vec::new();
         for m in &p.minimizes {
             for wl in &m.lits {
-                let l = self.lit(wl.lit);
-                self.objective.add(m.priority, l, wl.weight);
+                soft.push((m.priority, self.lit(wl.lit), wl.weight));
             }
+        }
+        if !soft.is_empty() {
+            self.objective.add_all(soft);
         }
         if let Some(pr) = &p.projections {
             self.program_projection
