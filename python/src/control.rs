@@ -17,8 +17,7 @@ use crate::config::{Configuration, Project, Settings};
 use crate::solving::{self, SolveResult};
 use crate::symbol::{Symbol, Translate, table};
 use aspire_engine::{
-    AtomLit, Diagnostics, ExternalValue, Options, Part, Projection, SolveConfig, SolveSummary,
-    Symbol as Sym,
+    AtomLit, Diagnostics, ExternalValue, Options, Part, Projection, SolveConfig, Symbol as Sym,
 };
 use pyo3::exceptions::{PyRuntimeError, PyTypeError, PyValueError};
 use pyo3::prelude::*;
@@ -35,9 +34,9 @@ pub(crate) struct State {
     pub solving: bool,
     /// The solver's interrupt flag, once there is a solver.
     pub interrupt: Option<Arc<AtomicBool>>,
-    /// The summary of the last solve call, its duration, and the number of calls.
-    pub last: Option<(SolveSummary, f64)>,
-    pub calls: u64,
+    /// The duration in seconds of the last solve call (the engine's control records
+    /// the rest of the call: its summary, assumptions and count).
+    pub last_seconds: Option<f64>,
     pub logger: Option<Py<PyAny>>,
 }
 
@@ -219,8 +218,7 @@ impl Control {
                 settings,
                 solving: false,
                 interrupt: None,
-                last: None,
-                calls: 0,
+                last_seconds: None,
                 logger,
             }),
         })
@@ -304,7 +302,7 @@ impl Control {
     /// Solves (see `aspire.SolveHandle` for `yield_=True`).
     #[pyo3(signature = (
         assumptions = None, on_model = None, on_unsat = None, on_statistics = None,
-        on_finish = None, on_core = None, yield_ = false, async_ = false
+        on_finish = None, on_core = None, on_last = None, yield_ = false, async_ = false
     ))]
     #[allow(clippy::too_many_arguments)]
     fn solve(
@@ -315,6 +313,7 @@ impl Control {
         on_statistics: Option<Py<PyAny>>,
         on_finish: Option<Py<PyAny>>,
         on_core: Option<Py<PyAny>>,
+        on_last: Option<Py<PyAny>>,
         yield_: bool,
         async_: bool,
     ) -> PyResult<Py<PyAny>> {
@@ -329,9 +328,6 @@ impl Control {
         }
         if on_unsat.is_some() {
             return unsupported("on_unsat=..., lower bounds of optimisation");
-        }
-        if on_core.is_some() && yield_ {
-            return unsupported("on_core=... with yield_=True");
         }
         if on_statistics.is_some() {
             return unsupported("on_statistics=..., user statistics");
@@ -356,32 +352,35 @@ impl Control {
         let numbering = solving::Numbering::new(optn);
         let ctl: Py<Control> = slf.clone().unbind();
         if yield_ {
+            // As clingo, a yielding call leaves `on_core` and `on_last` to the handle
+            // (`core()`, the models of the loop) and never calls them.
             let handle =
                 solving::SolveHandle::start(ctl, solver, lits, on_model, on_finish, numbering);
             return Ok(Py::new(py, handle)?.into_any());
         }
-        let result =
-            solving::solve_with_callback(py, &ctl, solver, &lits, on_model.as_ref(), numbering);
-        let summary = result?;
-        // clingo calls `on_core` with the failed assumptions of an unsatisfiable call,
-        // as program literals.
-        if let Some(f) = on_core
-            && summary.result == aspire_engine::Satisfiability::Unsat
-            && !summary.interrupted
-        {
-            let core: Vec<i32> = match this.lock().ctl.solver() {
-                Some(s) => s
-                    .failed_assumptions(&lits)
-                    .iter()
-                    .map(|l| l.to_aspif())
-                    .collect(),
-                None => Vec::new(),
-            };
-            f.call1(py, (core,))?;
-        }
+        let (summary, last) = solving::solve_with_callback(
+            py,
+            &ctl,
+            solver,
+            &lits,
+            on_model.as_ref(),
+            on_last.is_some(),
+            numbering,
+        )?;
+        // clingo's order: `on_finish` (an event of the search), then `on_core` for an
+        // unsatisfiable call, then `on_last` with the last model.
         let r = SolveResult::of(&summary);
         if let Some(f) = on_finish {
             f.call1(py, (r.clone(),))?;
+        }
+        if let Some(f) = on_core {
+            solving::report_core(py, this, &f)?;
+        }
+        if let (Some(f), Some(m)) = (on_last, last) {
+            f.call1(
+                py,
+                (Py::new(py, solving::Model::new(ctl.clone_ref(py), m))?,),
+            )?;
         }
         Ok(Py::new(py, r)?.into_any())
     }

@@ -281,13 +281,29 @@ impl Numbering {
     }
 }
 
-/// Gives the solver back to the control and records the call.
-fn finish(ctl: &Control, solver: Solver, summary: &SolveSummary, seconds: f64) {
+/// Gives the solver back to the control, which records the call.
+fn finish(ctl: &Control, solver: Solver, lits: &[AtomLit], summary: &SolveSummary, seconds: f64) {
     let mut state = ctl.lock();
-    state.ctl.restore_solver(solver);
+    state.ctl.restore_solver_after_call(solver, lits, summary);
     state.solving = false;
-    state.calls += 1;
-    state.last = Some((summary.clone(), seconds));
+    state.last_seconds = Some(seconds);
+}
+
+/// The failed assumptions of the control's last call, as program literals, if that
+/// call ended unsatisfiable (clingo's core).
+fn last_core(ctl: &Control) -> Option<Vec<i32>> {
+    let state = ctl.lock();
+    let core = state.ctl.unsat_core()?;
+    Some(core.iter().map(|l| l.to_aspif()).collect())
+}
+
+/// Calls `on_core` with the core of the control's last call, if it ended
+/// unsatisfiable, as clingo does.
+pub(crate) fn report_core(py: Python<'_>, ctl: &Control, on_core: &Py<PyAny>) -> PyResult<()> {
+    if let Some(core) = last_core(ctl) {
+        on_core.call1(py, (core,))?;
+    }
+    Ok(())
 }
 
 /// A solve call with a model callback (or none), on this thread (see the module
@@ -299,17 +315,26 @@ pub(crate) fn solve_with_callback(
     mut solver: Solver,
     lits: &[AtomLit],
     on_model: Option<&Py<PyAny>>,
+    keep_last: bool,
     mut numbering: Numbering,
-) -> PyResult<SolveSummary> {
+) -> PyResult<(SolveSummary, Option<aspire_engine::Model>)> {
     let start = Instant::now();
     let mut error: Option<PyErr> = None;
+    let mut last = None;
     let summary = py.detach(|| {
         solver.solve(lits, &mut |m| {
+            if keep_last {
+                last = Some(numbering.number(m));
+            }
             let Some(f) = on_model else {
                 return true;
             };
             Python::attach(|py| {
-                let model = Model::new(ctl.clone_ref(py), numbering.number(m));
+                let numbered = match &last {
+                    Some(m) => m.clone(),
+                    None => numbering.number(m),
+                };
+                let model = Model::new(ctl.clone_ref(py), numbered);
                 match f.call1(py, (model,)) {
                     // clingo stops the search when the callback returns `False`.
                     Ok(r) => !r.bind(py).is(pyo3::types::PyBool::new(py, false).as_any()),
@@ -321,16 +346,24 @@ pub(crate) fn solve_with_callback(
             })
         })
     });
-    finish(ctl.get(), solver, &summary, start.elapsed().as_secs_f64());
+    finish(
+        ctl.get(),
+        solver,
+        lits,
+        &summary,
+        start.elapsed().as_secs_f64(),
+    );
     match error {
         Some(e) => Err(e),
-        None => Ok(summary),
+        None => Ok((summary, last)),
     }
 }
 
-/// The state of a handle: the running call, the model it is at, the callbacks.
+/// The state of a handle: the running call, its assumptions, the model it is at, the
+/// callbacks.
 struct HandleState {
     handle: Option<aspire_engine::SolveHandle>,
+    lits: Vec<AtomLit>,
     current: Option<Py<Model>>,
     on_model: Option<Py<PyAny>>,
     on_finish: Option<Py<PyAny>>,
@@ -360,7 +393,8 @@ impl SolveHandle {
         SolveHandle {
             ctl,
             inner: Mutex::new(HandleState {
-                handle: Some(aspire_engine::SolveHandle::spawn(solver, lits)),
+                handle: Some(aspire_engine::SolveHandle::spawn(solver, lits.clone())),
+                lits,
                 current: None,
                 on_model,
                 on_finish,
@@ -412,12 +446,8 @@ impl SolveHandle {
     fn end(&self, py: Python<'_>, handle: aspire_engine::SolveHandle) -> PyResult<()> {
         let (solver, summary) = py.detach(|| handle.join());
         let mut st = self.lock();
-        finish(
-            self.ctl.get(),
-            solver,
-            &summary,
-            st.start.elapsed().as_secs_f64(),
-        );
+        let seconds = st.start.elapsed().as_secs_f64();
+        finish(self.ctl.get(), solver, &st.lits, &summary, seconds);
         let result = SolveResult::of(&summary);
         st.result = Some(result.clone());
         let on_finish = st.on_finish.take();
@@ -490,11 +520,11 @@ impl SolveHandle {
         self.close(py)
     }
 
-    /// Unsatisfiable cores are not supported.
-    fn core(&self) -> PyResult<Vec<i64>> {
-        Err(PyRuntimeError::new_err(
-            "SolveHandle.core: unsatisfiable cores are not supported by aspire",
-        ))
+    /// The assumptions (program literals) that made the call unsatisfiable; empty if it
+    /// was not. Runs the call to its end first, as the core is known only then.
+    fn core(&self, py: Python<'_>) -> PyResult<Vec<i32>> {
+        self.get(py)?;
+        Ok(last_core(self.ctl.get()).unwrap_or_default())
     }
 
     fn __enter__(slf: PyRef<'_, Self>) -> PyRef<'_, Self> {
@@ -519,7 +549,8 @@ impl Drop for SolveHandle {
                 h.cancel();
                 h.join()
             };
-            finish(self.ctl.get(), solver, &summary, 0.0);
+            let lits = std::mem::take(&mut self.lock().lits);
+            finish(self.ctl.get(), solver, &lits, &summary, 0.0);
         }
     }
 }

@@ -194,6 +194,50 @@ def test_on_core_names_failed_assumptions(clingo):
     assert len(cores) == 1
 
 
+def test_core_of_a_yielding_call(clingo):
+    ctl = clingo.Control()
+    ctl.add("base", [], "{ a; b; c }. :- a, b.")
+    ctl.ground([("base", [])])
+    lit = {n: ctl.symbolic_atoms[clingo.Function(n)].literal for n in "abc"}
+    cores = []
+    assumptions = [lit["c"], lit["a"], lit["b"]]
+    with ctl.solve(assumptions=assumptions, on_core=cores.append, yield_=True) as h:
+        assert list(h) == []
+        assert h.get().unsatisfiable
+        core = set(h.core())
+    # A core is a subset of the assumptions that is unsatisfiable (not always minimal).
+    assert {lit["a"], lit["b"]} <= core <= set(assumptions)
+    # As clingo, a yielding call leaves the core to `core()` and never calls `on_core`.
+    assert cores == []
+    with ctl.solve(assumptions=[lit["c"]], yield_=True) as h:
+        assert h.get().satisfiable
+        assert h.core() == []
+
+
+def test_callbacks_after_the_search_in_clingos_order(clingo):
+    ctl = clingo.Control(["0"])
+    ctl.add("base", [], "{ a; b }. :- a, b.")
+    ctl.ground([("base", [])])
+    a = ctl.symbolic_atoms[clingo.Function("a")].literal
+    b = ctl.symbolic_atoms[clingo.Function("b")].literal
+    events = []
+    ctl.solve(
+        on_model=lambda m: events.append(("model", m.number)),
+        on_finish=lambda r: events.append(("finish", str(r))),
+        on_core=lambda c: events.append(("core", sorted(c))),
+        on_last=lambda m: events.append(("last", m.number)),
+    )
+    assert events == [("model", 1), ("model", 2), ("model", 3), ("finish", "SAT"), ("last", 3)]
+    events.clear()
+    ctl.solve(
+        assumptions=[a, b],
+        on_finish=lambda r: events.append(("finish", str(r))),
+        on_core=lambda c: events.append(("core", sorted(c))),
+        on_last=lambda m: events.append(("last", m.number)),
+    )
+    assert events == [("finish", "UNSAT"), ("core", sorted([a, b]))]
+
+
 def test_externals(clingo):
     ctl = clingo.Control(["0"])
     ctl.add("#external e(1..2). p(X) :- e(X).")
@@ -358,6 +402,15 @@ def test_statistics(clingo):
     assert s["summary"]["exhausted"] == 1.0
     assert "choices" in s["solving"]["solvers"]
     assert s["problem"]["lp"]["atoms"] >= 3
+    assert s["problem"]["lp"]["rules"] >= 1
+    assert s["summary"]["call"] == 0.0  # calls are numbered from 0
+    assert s["summary"]["times"]["solve"] >= 0.0
+    assert s["summary"]["concurrency"] >= 1.0
+    assert s["summary"]["result"] == 1.0
+    ctl.solve(assumptions=[(clingo.Function("zz"), True)])
+    s = ctl.statistics
+    assert s["summary"]["call"] == 1.0
+    assert s["summary"]["result"] == 2.0
 
 
 def test_interrupt_from_on_model(clingo):
@@ -417,8 +470,6 @@ def test_unsupported_features_name_themselves(clingo):
         ctl.theory_atoms
     with pytest.raises(RuntimeError, match="theory"):
         ctl.solve(on_model=lambda m: m.symbols(theory=True))
-    with pytest.raises(RuntimeError, match="on_core"):
-        ctl.solve(on_core=print, yield_=True)
     with pytest.raises(RuntimeError, match="aspire does not have"):
         ctl.configuration.solve.parallel_mode = "2"
     with pytest.raises(RuntimeError, match="script"):

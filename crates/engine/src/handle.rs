@@ -40,6 +40,20 @@ impl Control {
         self.lent = false;
     }
 
+    /// Takes back the solver of [`Control::lend_solver`] after the caller made a solve
+    /// call with it, recording that call (its assumptions and summary) as this control's
+    /// last one, so that [`Control::statistics`] and [`Control::unsat_core`] speak of it.
+    pub fn restore_solver_after_call(
+        &mut self,
+        solver: Solver,
+        assumptions: &[AtomLit],
+        summary: &SolveSummary,
+    ) {
+        self.begin_call(assumptions);
+        self.restore_solver(solver);
+        self.last_call.1 = Some(summary.clone());
+    }
+
     /// Whether the solver is lent out.
     pub fn solver_lent(&self) -> bool {
         self.lent

@@ -73,13 +73,15 @@ fn flag(b: bool) -> Statistic {
 
 impl Control {
     /// The statistics tree (see the module documentation): `summary` (the number of
-    /// solve calls, and for the last one that ended its result, 1 sat, 2 unsat, 0
-    /// unknown, as clingo's, `exhausted`, `signal`, `costs`, `models.enumerated` and
-    /// `models.optimal`), `solving.solvers` (the search counters), `problem.lp` and
-    /// `problem.generator` (the sizes of the solver's program), and `problem.ground`
-    /// (the rules and atoms grounded so far, the grounding time in seconds).
+    /// the last solve call, counted from 0 as clingo counts, and for the last call that
+    /// ended its result, 1 sat, 2 unsat, 0 unknown, as clingo's, `exhausted`, `signal`,
+    /// `costs`, `models.enumerated` and `models.optimal`), `solving.solvers` (the search
+    /// counters), `problem.lp` and `problem.generator` (the sizes of the solver's
+    /// program, and its ground rules), and `problem.ground` (the rules and atoms
+    /// grounded so far, the grounding time in seconds).
     pub fn statistics(&self) -> Statistic {
-        let mut summary = vec![("call", num(self.calls))];
+        // clingo numbers the calls from 0: `call` is the last call's number (0 before any).
+        let mut summary = vec![("call", num(self.calls.saturating_sub(1)))];
         if let Some(s) = &self.last_call.1 {
             let result = match s.result {
                 Satisfiability::Sat => 1.0,
@@ -138,7 +140,11 @@ impl Control {
             ));
             problem.push((
                 "lp",
-                map(vec![("atoms", num(st.atoms)), ("bodies", num(st.bodies))]),
+                map(vec![
+                    ("atoms", num(st.atoms)),
+                    ("bodies", num(st.bodies)),
+                    ("rules", num(self.program.rules.len() as u64)),
+                ]),
             ));
             problem.push((
                 "generator",

@@ -111,7 +111,8 @@ fn the_statistics_follow_the_calls() {
     let b = lit(&mut ctl, "b", true).expect("an atom");
     ctl.solve(&[a, b], &mut |_, _| true).expect("solves");
     let stats = ctl.statistics();
-    assert_eq!(stats.value("summary.call"), Some(2.0));
+    // The second call, numbered from 0 as clingo numbers it.
+    assert_eq!(stats.value("summary.call"), Some(1.0));
     assert_eq!(stats.value("summary.result"), Some(2.0));
     assert_eq!(stats.value("summary.models.enumerated"), Some(0.0));
     assert!(stats.value("problem.lp.atoms").is_some_and(|n| n >= 2.0));
