@@ -43,17 +43,18 @@
 //! that the later check against the domain (unknown fluent, action or sort) can point at
 //! the exact place. Every error is a [`Diagnostic`] in `file:line:col-col` form.
 //!
-//! The controller acts at step 0 (`select(my_goal)`) and at every `[[request]]` step, and
-//! the Theory of Intentions rules out a physical exogenous action concurrent with the
-//! controller's (rule 30, `impossible PEA, MEA`): the mind could never explain such an
-//! event. So an `[[event]]` at step 0 or at a request's step is an error here, rather than
-//! an event the world applies and the agent cannot account for; a triggered event never
-//! fires at those steps.
+//! The script items (`[[event]]`, `[[report]]`, `[[request]]`) are read by [`script`]:
+//! their steps are checked against `max_steps` and against each other there (an event
+//! cannot be concurrent with the controller's action).
+
+mod script;
 
 pub use crate::item::Item;
 use crate::item::{from_toml, in_range, inner_span, item, span_of};
 use crate::trigger::Trigger;
 use aspire_base::{Diagnostics, FileId, SourceMap, Span};
+pub use script::{Event, Report, Request};
+use script::{RawEvent, RawReport, RawRequest};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 use toml::Spanned;
@@ -88,35 +89,6 @@ pub enum SensorsRef {
     All,
     /// An ASP file defining `senses(F, I)`, resolved relative to the scenario file.
     File(PathBuf),
-}
-
-/// An exogenous action at a step (`[[event]]`).
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Event {
-    /// The step `k`; the action is concurrent with the agent's step-`k` action.
-    pub step: u32,
-    /// The action.
-    pub action: Item,
-}
-
-/// An observation of a fluent the robot cannot see (`[[report]]`).
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Report {
-    /// The step of the observation.
-    pub step: u32,
-    /// The fluent.
-    pub fluent: Item,
-    /// Its observed value.
-    pub value: bool,
-}
-
-/// A mental exogenous action of the controller (`[[request]]`).
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Request {
-    /// The step.
-    pub step: u32,
-    /// The action, e.g. `abandon(my_goal)`.
-    pub action: Item,
 }
 
 /// A scenario as read from its file.
@@ -226,32 +198,6 @@ struct RawAgent {
     told: Vec<Spanned<String>>,
 }
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawEvent {
-    step: Option<Spanned<i64>>,
-    when: Option<Spanned<crate::trigger::RawWhen>>,
-    action: Spanned<String>,
-    chance: Option<Spanned<f64>>,
-    pick: Option<Spanned<String>>,
-    spares_agent: Option<bool>,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawReport {
-    step: Spanned<i64>,
-    fluent: Spanned<String>,
-    value: bool,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawRequest {
-    step: Spanned<i64>,
-    action: Spanned<String>,
-}
-
 /// The default plan-length bound.
 pub const DEFAULT_MAX_LEN: u32 = 8;
 /// The default bound on the loop.
@@ -271,44 +217,6 @@ fn bounded(
     in_range(file, v, what, lo.max(0), hi, diags) as u32
 }
 
-/// The step of an event, report or request: in `0..=max_steps`, or an error that says
-/// where the bound comes from and how to raise it.
-fn step_of(
-    file: FileId,
-    v: &Spanned<i64>,
-    max_steps: u32,
-    explicit: bool,
-    diags: &mut Diagnostics,
-) -> u32 {
-    let n = *v.get_ref();
-    if (0..=i64::from(max_steps)).contains(&n) {
-        return n as u32;
-    }
-    let bound = if explicit {
-        format!("{max_steps} is the scenario's max_steps, the last step a run plays")
-    } else {
-        format!(
-            "{max_steps} is max_steps, the last step a run plays, which is {DEFAULT_MAX_STEPS} unless the scenario sets it"
-        )
-    };
-    let raise = if n < 0 {
-        String::new()
-    } else if n <= i64::from(MAX_MAX_STEPS) {
-        format!("; write `max_steps = {n}` at the top of the scenario to play longer")
-    } else {
-        format!("; max_steps is at most {MAX_MAX_STEPS}")
-    };
-    diags.error(
-        span_of(file, v),
-        format!("step must be in 0..={max_steps}, not {n}: {bound}{raise}"),
-    );
-    BAD_STEP
-}
-
-/// The step of an event, report or request out of range (the scenario is rejected): no
-/// step of a run, so that no other check meets it.
-const BAD_STEP: u32 = u32::MAX;
-
 /// Reads a scenario from its text (`dir` resolves a `domain` path).
 pub fn parse_scenario(
     sources: &SourceMap,
@@ -325,9 +233,6 @@ pub fn parse_scenario(
         bounded(file, v, "max_steps", 1, i64::from(MAX_MAX_STEPS), diags)
     });
     let explicit_max_steps = raw.max_steps.is_some();
-    let step = |v: &Spanned<i64>, diags: &mut Diagnostics| {
-        step_of(file, v, max_steps, explicit_max_steps, diags)
-    };
     let domain_span = inner_span(file, &raw.domain);
     let domain = match raw.domain.get_ref().as_str() {
         "robot" => DomainRef::Robot,
@@ -360,46 +265,21 @@ pub fn parse_scenario(
             (sensors, span)
         }
     };
-    let mut events = Vec::new();
-    let mut triggers = Vec::new();
-    for e in &raw.event {
-        match (&e.step, &e.when) {
-            (Some(s), None) => {
-                crate::trigger::only_with_when(
-                    file,
-                    e.chance.as_ref(),
-                    e.pick.as_ref(),
-                    e.spares_agent,
-                    span_of(file, s),
-                    diags,
-                );
-                events.push(Event {
-                    step: step(s, diags),
-                    action: item(file, &e.action),
-                });
-            }
-            (None, Some(w)) => {
-                let when = crate::trigger::when_items(file, w);
-                let options = crate::trigger::Options {
-                    chance: e.chance.as_ref().map(|c| (*c.get_ref(), span_of(file, c))),
-                    pick: e
-                        .pick
-                        .as_ref()
-                        .map(|p| (p.get_ref().clone(), inner_span(file, p))),
-                    spares_agent: e.spares_agent.unwrap_or(false),
-                };
-                if let Some(t) =
-                    Trigger::parse(when, item(file, &e.action), options, sources, diags)
-                {
-                    triggers.push(t);
-                }
-            }
-            _ => diags.error(
-                span_of(file, &e.action),
-                "an [[event]] needs exactly one of `step` and `when`",
-            ),
-        }
-    }
+    let script::Script {
+        events,
+        triggers,
+        reports,
+        requests,
+    } = script::read(
+        sources,
+        file,
+        &raw.event,
+        &raw.report,
+        &raw.request,
+        max_steps,
+        explicit_max_steps,
+        diags,
+    );
     let seed = raw.seed.as_ref().map_or(0, |v| {
         bounded(file, v, "seed", 0, i64::from(u32::MAX), diags) as u64
     });
@@ -416,56 +296,6 @@ pub fn parse_scenario(
             Controller::default()
         }),
     };
-    let mut reports = Vec::new();
-    for r in &raw.report {
-        reports.push(Report {
-            step: step(&r.step, diags),
-            fluent: item(file, &r.fluent),
-            value: r.value,
-        });
-    }
-    let mut requests = Vec::new();
-    for r in &raw.request {
-        let s = step(&r.step, diags);
-        if s == 0 {
-            diags.error(
-                span_of(file, &r.step),
-                "step 0 is the controller's select(my_goal); requests start at step 1",
-            );
-        }
-        requests.push(Request {
-            step: s,
-            action: item(file, &r.action),
-        });
-    }
-    // The events with a step, beside their steps as written (`events` keeps them in
-    // file order, without the triggered ones).
-    let scripted = raw
-        .event
-        .iter()
-        .filter(|e| e.when.is_none())
-        .filter_map(|e| e.step.as_ref());
-    for (e, raw_step) in events.iter().zip(scripted) {
-        let controller = if e.step == BAD_STEP {
-            None
-        } else if e.step == 0 {
-            Some("select(my_goal)")
-        } else {
-            requests
-                .iter()
-                .find(|r| r.step == e.step)
-                .map(|r| r.action.text.as_str())
-        };
-        if let Some(action) = controller {
-            diags.error(
-                span_of(file, raw_step),
-                format!(
-                    "an [[event]] cannot be at step {}: the controller's {action} is at that step, and the Theory of Intentions rules out a physical exogenous action concurrent with the controller's (rule 30, `impossible PEA, MEA`), so the agent could never explain it; move the event to another step",
-                    e.step
-                ),
-            );
-        }
-    }
     if raw.agent.get_ref().goal.is_empty() {
         diags.error(
             span_of(file, &raw.name),
