@@ -9,7 +9,9 @@
 //!   checked against their signatures ([`signature`]);
 //! - [`initial`]: the checks of step 0 (the initial state against the state
 //!   constraints, functional fluents without a value, fluents the agent does not know);
-//! - [`control_loop`]: observe, interpret, intend, attempt, record, until `finish`,
+//! - [`control_loop`]: observe, interpret, intend, attempt, record, until `finish`
+//!   (or, for a run that serves a queue of goals, until the last goal ends, each goal an
+//!   episode whose history is folded into the agent's beliefs when it ends, [`fold`]),
 //!   with
 //!   - [`world`]: the world simulator, its transitions computed by the engine;
 //!   - [`triggers`]: exogenous events that happen when a [`condition`] on the
@@ -51,6 +53,7 @@ pub mod control_loop;
 pub mod corridor;
 pub mod domain;
 mod error;
+pub mod fold;
 pub mod history;
 pub mod incremental;
 pub mod initial;
@@ -73,7 +76,7 @@ pub mod world;
 pub use error::{Error, WorldFailure};
 pub use reasoner::Config;
 pub use scenario::{Controller, ReadFile, no_files};
-pub use trace::{Actor, Outcome, StepStats, Trace, TraceStep, Warning};
+pub use trace::{Actor, GoalRecord, Outcome, StepStats, Trace, TraceStep, Warning};
 
 use aspire_base::{Diagnostics, SourceMap};
 use std::path::Path;
@@ -115,7 +118,29 @@ pub fn run_text(
     read: ReadFile<'_>,
     config: &Config,
 ) -> Result<Trace, Error> {
-    run(name, text, dir, None, read, config)
+    run(name, text, dir, None, read, config, &mut |_| {}, true)
+}
+
+/// [`run_bytes`] for a long run: `on_step` sees each step as it is played, and with
+/// `keep` false the trace keeps no steps (its memory does not grow with the run).
+pub fn run_bytes_streaming(
+    name: &str,
+    bytes: Vec<u8>,
+    dir: &Path,
+    read: ReadFile<'_>,
+    config: &Config,
+    on_step: &mut dyn FnMut(&TraceStep),
+    keep: bool,
+) -> Result<Trace, Error> {
+    match aspire_base::decode_utf8(bytes) {
+        Ok(text) => run(name, &text, dir, None, read, config, on_step, keep),
+        Err(bad) => {
+            let mut sources = SourceMap::new();
+            let mut diags = Diagnostics::new();
+            diags.push(bad.report(&mut sources, name));
+            Err(Error::Input(Box::new((sources, diags))))
+        }
+    }
 }
 
 /// Runs the scenario file read as `bytes` (named `name`): [`run_text`] once the bytes
@@ -146,7 +171,16 @@ pub fn run_text_with_domain(
     domain: scenario::DomainRef,
     config: &Config,
 ) -> Result<Trace, Error> {
-    run(name, text, Path::new("."), Some(domain), &no_files, config)
+    run(
+        name,
+        text,
+        Path::new("."),
+        Some(domain),
+        &no_files,
+        config,
+        &mut |_| {},
+        true,
+    )
 }
 
 /// Runs built-in scenario `i` (0-based) of [`BUILTIN_SCENARIOS`].
@@ -156,7 +190,11 @@ pub fn run_builtin(i: usize, config: &Config) -> Result<Trace, Error> {
 }
 
 /// Reads the scenario, compiles its knowledge (with `domain` in place of the
-/// scenario's, if given), and runs it.
+/// scenario's, if given) and the minds of its goal requests, and runs it.
+#[expect(
+    clippy::too_many_arguments,
+    reason = "the scenario, where its files are, and how the run reports"
+)]
 fn run(
     name: &str,
     text: &str,
@@ -164,6 +202,8 @@ fn run(
     domain: Option<scenario::DomainRef>,
     read: ReadFile<'_>,
     config: &Config,
+    on_step: &mut dyn FnMut(&TraceStep),
+    keep: bool,
 ) -> Result<Trace, Error> {
     let mut sources = SourceMap::new();
     let file = sources.add(name, text);
@@ -181,6 +221,23 @@ fn run(
         Err(d) => return Err(Error::Input(Box::new((sources, d)))),
     };
     let mut diags = std::mem::take(&mut knowledge.warnings);
+    // The mind of each requested goal, compiled once per goal: the scenario with that
+    // goal (its errors point at the request's items; its warnings are the scenario's).
+    let mut minds = control_loop::Minds::new();
+    for g in &scenario.goals {
+        let key = control_loop::goal_key(&g.goal);
+        if minds.contains_key(&key) || g.goal.is_empty() {
+            continue;
+        }
+        let mut with_goal = scenario.clone();
+        with_goal.goal = g.goal.clone();
+        match domain::compile(&with_goal, &mut sources, read) {
+            Ok(k) => {
+                minds.insert(key, k);
+            }
+            Err(d) => return Err(Error::Input(Box::new((sources, d)))),
+        }
+    }
     triggers::check(&scenario, &knowledge, &mut diags);
     if diags.has_errors() {
         return Err(Error::Input(Box::new((sources, diags))));
@@ -196,7 +253,13 @@ fn run(
             line: d.render_plain(&sources).trim_end().to_string(),
         })
         .collect();
-    match run_compiled(&scenario, &knowledge, config) {
+    let played = match config.controller.unwrap_or(scenario.controller) {
+        scenario::Controller::Ati => control_loop::run_streaming(
+            &scenario, &knowledge, &minds, config, on_step, keep,
+        ),
+        scenario::Controller::Tp => run_compiled(&scenario, &knowledge, config),
+    };
+    match played {
         Ok(mut t) => {
             t.warnings = warnings;
             Ok(t)
@@ -223,6 +286,9 @@ pub fn run_compiled(
 ) -> Result<Trace, Error> {
     match config.controller.unwrap_or(scenario.controller) {
         scenario::Controller::Ati => control_loop::run_with(scenario, knowledge, config),
+        scenario::Controller::Tp if !scenario.goals.is_empty() => Err(Error::Usage(
+            "goal requests are served by the intentional agent (controller = \"ati\"); the traditional planner pursues one goal".to_string(),
+        )),
         scenario::Controller::Tp => tp::run(scenario, knowledge),
     }
 }

@@ -30,6 +30,9 @@ pub enum Actor {
     Agent,
     /// The robot's controller (`select`, `abandon`).
     Controller,
+    /// Nobody: the agent has no goal (its last one ended, the next one has not arrived
+    /// or waits for a step without a scripted event); the world goes on.
+    Idle,
 }
 
 /// One line of the trace.
@@ -96,10 +99,41 @@ pub struct Trace {
     pub outcome: Outcome,
     /// The true state at the end.
     pub final_state: Vec<String>,
-    /// Whether the goal holds in the final true state.
+    /// Whether the goal selected last holds in the final true state.
     pub goal_reached: bool,
+    /// Every goal of the run in order of arrival (the scenario's first, then its goal
+    /// requests): when it arrived, was selected and ended.
+    pub goals: Vec<GoalRecord>,
     /// The warnings about the scenario and its domain.
     pub warnings: Vec<Warning>,
+}
+
+/// A goal of a run, and what became of it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct GoalRecord {
+    /// Its fluent literals, printed (`loc(book1,kitchen)`, `-locked(library)`).
+    pub goal: Vec<String>,
+    /// The step at which it arrived.
+    pub requested: u32,
+    /// The step at which the controller selected it.
+    pub selected: Option<u32>,
+    /// The step at which the agent finished it.
+    pub ended: Option<u32>,
+    /// Whether it held in the world when the agent finished it.
+    pub reached: bool,
+}
+
+impl GoalRecord {
+    /// A goal of literals `(fluent, value)` that arrived at `requested`.
+    pub fn new(goal: &[(String, bool)], requested: u32) -> GoalRecord {
+        GoalRecord {
+            goal: goal.iter().map(|(f, v)| literal(f, *v)).collect(),
+            requested,
+            selected: None,
+            ended: None,
+            reached: false,
+        }
+    }
 }
 
 impl Trace {
@@ -181,6 +215,7 @@ pub fn text(trace: &Trace, stats: bool) -> String {
         let who = match s.actor {
             Actor::Agent => "agent",
             Actor::Controller => "controller",
+            Actor::Idle => "idle",
         };
         let result = if s.happened {
             ""
@@ -261,6 +296,7 @@ fn actor(a: Actor) -> &'static str {
     match a {
         Actor::Agent => "agent",
         Actor::Controller => "controller",
+        Actor::Idle => "idle",
     }
 }
 

@@ -39,6 +39,9 @@ pub struct Trigger {
     pub pick: Pick,
     /// Whether it passes over candidates that would make the agent's action fail.
     pub spares_agent: bool,
+    /// Whether it stays armed after its action happened (`repeat = true`): seeded
+    /// random interference that can strike again and again over a long run.
+    pub repeat: bool,
 }
 
 /// The optional fields of a triggered event, as read.
@@ -50,6 +53,8 @@ pub struct Options {
     pub pick: Option<(String, Span)>,
     /// `spares_agent`.
     pub spares_agent: bool,
+    /// `repeat`.
+    pub repeat: bool,
 }
 
 impl Trigger {
@@ -95,16 +100,18 @@ impl Trigger {
             chance_ppm,
             pick,
             spares_agent: options.spares_agent,
+            repeat: options.repeat,
         })
     }
 }
 
-/// `chance`, `pick` and `spares_agent` belong to triggered events only.
+/// `chance`, `pick`, `spares_agent` and `repeat` belong to triggered events only.
 pub fn only_with_when(
     file: FileId,
     chance: Option<&Spanned<f64>>,
     pick: Option<&Spanned<String>>,
     spares_agent: Option<bool>,
+    repeat: Option<&Spanned<bool>>,
     step: Span,
     diags: &mut Diagnostics,
 ) {
@@ -119,6 +126,12 @@ pub fn only_with_when(
         diags.error(
             span(p.span()),
             "`pick` is for an event with `when`, not `step`",
+        );
+    }
+    if let Some(r) = repeat {
+        diags.error(
+            span(r.span()),
+            "`repeat` is for an event with `when`, not `step`",
         );
     }
     if spares_agent.is_some() {

@@ -1,5 +1,6 @@
 //! Triggered events: exogenous actions that happen when the world's state and the
-//! agent's attempted action satisfy a condition, once per run.
+//! agent's attempted action satisfy a condition, once per run, or again and again with
+//! `repeat = true`.
 //!
 //! At every step at which the agent acts, each trigger that has not happened yet
 //! computes its candidates: its action under every binding of its condition
@@ -20,7 +21,9 @@
 //! step of the controller (`select`, `abandon`): the Theory of Intentions rules out an
 //! exogenous action concurrent with the controller's (rule 30), so the agent could never
 //! explain it, and a scripted event at such a step is an error (`crate::scenario`). A trigger is spent
-//! once its action has happened; one whose candidates are all passed over, or whose
+//! once its action has happened, unless it repeats: a repeating trigger with a `chance`
+//! below 1 and `pick = "random"` is the seeded random interference of a long run (the
+//! interference of the batch trials, [`crate::trials`], made to last); one whose candidates are all passed over, or whose
 //! draw fails, stays armed for the next step. The draws come from one stream per run,
 //! seeded by the scenario's `seed` ([`crate::rng`]), consumed in the order of the
 //! triggers in the file: a run is deterministic, and two controllers given the same
@@ -143,10 +146,10 @@ impl<'s> Triggers<'s> {
     }
 
     /// Records which of the step's fired events happened (`happened[i]` for `fired[i]`):
-    /// those are spent.
+    /// those are spent, unless they repeat.
     pub fn settle(&mut self, fired: &[Fired], happened: &[bool]) {
         for (f, &h) in fired.iter().zip(happened) {
-            if h {
+            if h && !self.triggers[f.index].repeat {
                 self.spent[f.index] = true;
             }
         }

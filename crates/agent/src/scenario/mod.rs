@@ -28,7 +28,18 @@
 //! [[request]]
 //! step = 3
 //! action = "abandon(my_goal)"
+//!
+//! [[request]]
+//! step = 20
+//! goal = ["loc(book2,office)"]
 //! ```
+//!
+//! A `[[request]]` is either a controller action at its step (`action`) or a new goal
+//! (`goal`, the syntax of `[agent] goal`) that joins the controller's queue at its step;
+//! the controller selects the goals in order of arrival, each when the one before has
+//! ended ([`crate::control_loop`]). A triggered event with `repeat = true` stays armed
+//! after it happened: with `chance` and `pick = "random"`, it is seeded random
+//! interference over a long run.
 //!
 //! An `[[event]]` may say `when = "<condition>"` (or a list of alternatives) instead of
 //! `step`: it happens once, at the first step whose state and attempted action satisfy
@@ -53,7 +64,7 @@ pub use crate::item::Item;
 use crate::item::{from_toml, in_range, inner_span, item, span_of};
 use crate::trigger::Trigger;
 use aspire_base::{Diagnostics, FileId, SourceMap, Span};
-pub use script::{Event, Report, Request};
+pub use script::{Event, GoalRequest, Report, Request};
 use script::{RawEvent, RawReport, RawRequest};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
@@ -108,7 +119,7 @@ pub struct Scenario {
     pub sensors_span: Span,
     /// `max_len`: the longest plan considered [default 8] [range 1..=64].
     pub max_len: u32,
-    /// `max_steps`: the bound on the loop [default 40] [range 1..=1000].
+    /// `max_steps`: the bound on the loop [default 40] [range 1..=1000000].
     pub max_steps: u32,
     /// `[world] holds`: the physical fluents true at step 0 (all others are false).
     pub holds: Vec<Item>,
@@ -124,8 +135,10 @@ pub struct Scenario {
     pub events: Vec<Event>,
     /// `[[report]]`s, in file order.
     pub reports: Vec<Report>,
-    /// `[[request]]`s, in file order.
+    /// `[[request]]`s with `action`, in file order.
     pub requests: Vec<Request>,
+    /// `[[request]]`s with `goal`, in file order.
+    pub goals: Vec<GoalRequest>,
     /// The `[[event]]`s with `when`, in file order.
     pub triggers: Vec<Trigger>,
     /// `seed`: seeds the triggers' draws [default 0].
@@ -203,7 +216,7 @@ pub const DEFAULT_MAX_LEN: u32 = 8;
 /// The default bound on the loop.
 pub const DEFAULT_MAX_STEPS: u32 = 40;
 /// The largest `max_steps`.
-pub const MAX_MAX_STEPS: u32 = 1000;
+pub const MAX_MAX_STEPS: u32 = 1_000_000;
 
 /// [`in_range`] for a bound that is never negative.
 fn bounded(
@@ -270,6 +283,7 @@ pub fn parse_scenario(
         triggers,
         reports,
         requests,
+        goals,
     } = script::read(
         sources,
         file,
@@ -322,6 +336,7 @@ pub fn parse_scenario(
         events,
         reports,
         requests,
+        goals,
         triggers,
         seed,
         controller,
@@ -468,7 +483,7 @@ action = "abandon(my_goal)"
     fn a_step_beyond_an_explicit_bound_names_it() {
         let (sources, diags, _) = parse(
             &GOOD
-                .replace("step = 3", "step = 2000")
+                .replace("step = 3", "step = 2000000")
                 .replace("domain = \"robot\"", "domain = \"robot\"\nmax_steps = 50"),
         );
         let text = diags
@@ -476,7 +491,7 @@ action = "abandon(my_goal)"
             .map(|d| d.render_plain(&sources))
             .collect::<String>();
         assert!(
-            text.contains("error: step must be in 0..=50, not 2000: 50 is the scenario's max_steps, the last step a run plays; max_steps is at most 1000"),
+            text.contains("error: step must be in 0..=50, not 2000000: 50 is the scenario's max_steps, the last step a run plays; max_steps is at most 1000000"),
             "{text}"
         );
     }

@@ -43,7 +43,20 @@ pub struct Report {
     pub value: bool,
 }
 
-/// A mental exogenous action of the controller (`[[request]]`).
+/// A new goal for the agent (`[[request]]` with `goal`): it joins the controller's
+/// queue at its step, and the controller selects it when the goals before it have
+/// ended (`crate::control_loop`).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct GoalRequest {
+    /// The step at which the request arrives.
+    pub step: u32,
+    /// The goal: `my_goal` holds when all of these hold (the syntax of `[agent] goal`).
+    pub goal: Vec<Item>,
+    /// The span of the request's `step` (where an error about the request points).
+    pub span: aspire_base::Span,
+}
+
+/// A mental exogenous action of the controller (`[[request]]` with `action`).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Request {
     /// The step.
@@ -56,6 +69,7 @@ pub struct Request {
 #[serde(deny_unknown_fields)]
 pub(super) struct RawEvent {
     step: Option<Spanned<i64>>,
+    repeat: Option<Spanned<bool>>,
     when: Option<Spanned<crate::trigger::RawWhen>>,
     action: Spanned<String>,
     chance: Option<Spanned<f64>>,
@@ -75,7 +89,8 @@ pub(super) struct RawReport {
 #[serde(deny_unknown_fields)]
 pub(super) struct RawRequest {
     step: Spanned<i64>,
-    action: Spanned<String>,
+    action: Option<Spanned<String>>,
+    goal: Option<Vec<Spanned<String>>>,
 }
 
 /// The script items of a scenario, each list in file order.
@@ -85,6 +100,7 @@ pub(super) struct Script {
     pub(super) triggers: Vec<Trigger>,
     pub(super) reports: Vec<Report>,
     pub(super) requests: Vec<Request>,
+    pub(super) goals: Vec<GoalRequest>,
 }
 
 /// Reads the script items (`max_steps` the run's bound, `explicit` whether the
@@ -115,6 +131,7 @@ pub(super) fn read(
                     e.chance.as_ref(),
                     e.pick.as_ref(),
                     e.spares_agent,
+                    e.repeat.as_ref(),
                     span_of(file, s),
                     diags,
                 );
@@ -132,6 +149,7 @@ pub(super) fn read(
                         .as_ref()
                         .map(|p| (p.get_ref().clone(), inner_span(file, p))),
                     spares_agent: e.spares_agent.unwrap_or(false),
+                    repeat: e.repeat.as_ref().is_some_and(|r| *r.get_ref()),
                 };
                 if let Some(t) =
                     Trigger::parse(when, item(file, &e.action), options, sources, diags)
@@ -154,18 +172,40 @@ pub(super) fn read(
         });
     }
     let mut requests = Vec::new();
+    let mut goals = Vec::new();
     for r in raw_requests {
         let s = step(&r.step, diags);
-        if s == 0 {
-            diags.error(
+        match (&r.action, &r.goal) {
+            (Some(action), None) => {
+                if s == 0 {
+                    diags.error(
+                        span_of(file, &r.step),
+                        "step 0 is the controller's select(my_goal); requests start at step 1",
+                    );
+                }
+                requests.push(Request {
+                    step: s,
+                    action: item(file, action),
+                });
+            }
+            (None, Some(goal)) => {
+                if goal.is_empty() {
+                    diags.error(
+                        span_of(file, &r.step),
+                        "a [[request]]'s goal must name at least one fluent",
+                    );
+                }
+                goals.push(GoalRequest {
+                    step: s,
+                    goal: goal.iter().map(|g| item(file, g)).collect(),
+                    span: span_of(file, &r.step),
+                });
+            }
+            _ => diags.error(
                 span_of(file, &r.step),
-                "step 0 is the controller's select(my_goal); requests start at step 1",
-            );
+                "a [[request]] needs exactly one of `action` (a controller action, as `abandon(my_goal)`) and `goal` (a new goal, as `goal = [\"loc(book1,kitchen)\"]`)",
+            ),
         }
-        requests.push(Request {
-            step: s,
-            action: item(file, &r.action),
-        });
     }
     // The events with a step, beside their steps as written (`events` keeps them in
     // file order, without the triggered ones).
@@ -199,6 +239,7 @@ pub(super) fn read(
         triggers,
         reports,
         requests,
+        goals,
     }
 }
 

@@ -82,6 +82,7 @@ pub fn run(scenario: &Scenario, knowledge: &Knowledge) -> Result<Trace, Error> {
         outcome,
         final_state,
         goal_reached,
+        goals: Vec::new(),
         warnings: Vec::new(),
     };
     match played {

@@ -179,6 +179,7 @@ fn template(spec: &Spec) -> Scenario {
         events: Vec::new(),
         reports: Vec::new(),
         requests: Vec::new(),
+        goals: Vec::new(),
         triggers: Vec::new(),
         seed: 0,
         controller: Controller::Ati,

@@ -291,6 +291,8 @@ pub fn parse_spec(
                     .as_ref()
                     .map(|p| (p.get_ref().clone(), inner_span(file, p))),
                 spares_agent: e.spares_agent.unwrap_or(false),
+                // A trial is one short run: its interference happens once.
+                repeat: false,
             };
             let when = trigger::when_items(file, &e.when);
             if let Some(t) = Trigger::parse(when, item(file, &e.action), options, sources, diags) {
