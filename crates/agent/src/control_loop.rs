@@ -78,7 +78,14 @@ pub fn run_with(
     knowledge: &Knowledge,
     config: &Config,
 ) -> Result<Trace, Error> {
-    run_streaming(scenario, knowledge, &Minds::new(), config, &mut |_| {}, true)
+    run_streaming(
+        scenario,
+        knowledge,
+        &Minds::new(),
+        config,
+        &mut |_| {},
+        true,
+    )
 }
 
 /// Runs a scenario whose knowledge is compiled (`minds` the minds of its goal
@@ -526,12 +533,7 @@ pub(crate) fn started_activity(history: &History, action: Symbol) -> Option<u32>
 }
 
 /// Records the scenario's reports of (absolute) step `k` at the episode's step `r`.
-fn record_reports(
-    scenario: &Scenario,
-    k: u32,
-    r: u32,
-    history: &mut History,
-) -> Result<(), Error> {
+fn record_reports(scenario: &Scenario, k: u32, r: u32, history: &mut History) -> Result<(), Error> {
     for report in scenario.reports.iter().filter(|x| x.step == k) {
         let (f, _) = terms::fluent_literal(&report.fluent, history.symbols_mut())?;
         history.observe(f, report.value, r);

@@ -95,7 +95,10 @@ pub fn tell_beliefs(history: &mut History, fluents: &BTreeSet<String>, beliefs: 
         if seen.contains(f) {
             continue;
         }
-        let s = history.symbols_mut().parse(f).expect("a fluent prints as a term");
+        let s = history
+            .symbols_mut()
+            .parse(f)
+            .expect("a fluent prints as a term");
         history.observe(s, believed.contains(f.as_str()), 0);
     }
 }
@@ -116,7 +119,10 @@ mod tests {
         tell_beliefs(
             &mut h,
             &fluents,
-            &["locked(library)".to_string(), "loc(rob1,office)".to_string()],
+            &[
+                "locked(library)".to_string(),
+                "loc(rob1,office)".to_string(),
+            ],
         );
         let told: Vec<(String, bool)> = h
             .observed_at(0)

@@ -254,9 +254,9 @@ fn run(
         })
         .collect();
     let played = match config.controller.unwrap_or(scenario.controller) {
-        scenario::Controller::Ati => control_loop::run_streaming(
-            &scenario, &knowledge, &minds, config, on_step, keep,
-        ),
+        scenario::Controller::Ati => {
+            control_loop::run_streaming(&scenario, &knowledge, &minds, config, on_step, keep)
+        }
         scenario::Controller::Tp => run_compiled(&scenario, &knowledge, config),
     };
     match played {

@@ -83,7 +83,7 @@ pub fn decide(
     let t1 = Instant::now();
     let held = reasoner::held_symbols(history, ctl.symbols_mut());
     let held = reasoner::held_atoms(&held, |s| ctl.atom_of(s));
-    let best = reasoner::solve_keeping(held.as_deref(), k, |assumptions, on_model| {
+    let (best, times) = reasoner::solve_keeping(held.as_deref(), k, |assumptions, on_model| {
         ctl.solve(assumptions, &mut |_, m| on_model(m))
     })?;
     // Facts have no atom numbers: the output table (everything is shown unless the
@@ -96,6 +96,7 @@ pub fn decide(
         atoms: ctl.program().atom_count,
         rules: ctl.program().rules.len(),
         ..StepStats::default()
-    };
+    }
+    .split(times, std::time::Duration::ZERO);
     Ok(read(&ctl, knowledge, best, stats, k, history.symbols_mut()))
 }

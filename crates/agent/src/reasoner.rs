@@ -217,9 +217,20 @@ pub fn held_atoms(held: &[Symbol], atom_of: impl Fn(Symbol) -> Option<Atom>) -> 
     held.iter().map(|&s| atom_of(s)).collect()
 }
 
+/// Where the time of a reasoning call's solve calls went: finding the best model, and
+/// proving it optimal (the rest of the call after its last model, and the whole of a
+/// second call that keeps the held explanation).
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub struct SolveTimes {
+    /// From the start of the first call to its last model.
+    pub search: std::time::Duration,
+    /// The rest.
+    pub optimise: std::time::Duration,
+}
+
 /// The best model of a reasoning call at step `k`, by `solve` (one solve call under the
 /// given assumptions, each model reported), keeping the `held` explanation when an
-/// optimal model does (see the module docs).
+/// optimal model does (see the module docs); and where the time went.
 pub fn solve_keeping(
     held: Option<&[Atom]>,
     k: u32,
@@ -227,30 +238,38 @@ pub fn solve_keeping(
         &[AtomLit],
         &mut dyn FnMut(&Model) -> bool,
     ) -> Result<SolveSummary, aspire_engine::Error>,
-) -> Result<Option<Model>, Error> {
-    let best = best_model(|on_model| solve(&[], on_model), k)?;
+) -> Result<(Option<Model>, SolveTimes), Error> {
+    let (best, mut times) = best_model(|on_model| solve(&[], on_model), k)?;
     let (Some(found), Some(held)) = (&best, held) else {
-        return Ok(best);
+        return Ok((best, times));
     };
     if held.iter().all(|&a| found.contains(a)) {
-        return Ok(best);
+        return Ok((best, times));
     }
     let assumptions: Vec<AtomLit> = held.iter().map(|a| a.pos()).collect();
-    let kept = best_model(|on_model| solve(&assumptions, on_model), k)?;
-    Ok(match kept {
-        Some(m) if m.costs == found.costs => Some(m),
-        _ => best,
-    })
+    let (kept, again) = best_model(|on_model| solve(&assumptions, on_model), k)?;
+    times.optimise += again.search + again.optimise;
+    Ok((
+        match kept {
+            Some(m) if m.costs == found.costs => Some(m),
+            _ => best,
+        },
+        times,
+    ))
 }
 
-/// The last (best) model a solve call reports, through `solve`.
+/// The last (best) model a solve call reports, through `solve`, and where the time
+/// went (before the last model, after it).
 pub fn best_model(
     solve: impl FnOnce(&mut dyn FnMut(&Model) -> bool) -> Result<SolveSummary, aspire_engine::Error>,
     k: u32,
-) -> Result<Option<Model>, Error> {
+) -> Result<(Option<Model>, SolveTimes), Error> {
     let mut best = None;
+    let started = std::time::Instant::now();
+    let mut last = std::time::Duration::ZERO;
     solve(&mut |m| {
         best = Some(m.clone());
+        last = started.elapsed();
         true
     })
     .map_err(|error| Error::Reasoning {
@@ -258,7 +277,15 @@ pub fn best_model(
         error,
         diagnostics: None,
     })?;
-    Ok(best)
+    let total = started.elapsed();
+    let search = if best.is_some() { last } else { total };
+    Ok((
+        best,
+        SolveTimes {
+            search,
+            optimise: total - search,
+        },
+    ))
 }
 
 /// The components `activity_component(AN, K, A)` of activity `name`, by `K` (then as

@@ -160,8 +160,15 @@ pub struct StepStats {
     pub ahead: Duration,
     /// Grounding time.
     pub ground: Duration,
-    /// Solving time.
+    /// Solving time: building the solver, searching, proving the optimum.
     pub solve: Duration,
+    /// The part of `solve` that built the solver (the incremental reasoner's, with the
+    /// time step grounded ahead; zero where it is not measured apart, inside `search`).
+    pub build: Duration,
+    /// The part of `solve` spent finding the best model (after the build).
+    pub search: Duration,
+    /// The part of `solve` spent proving it optimal (after the last model).
+    pub optimise: Duration,
     /// Ground atoms.
     pub atoms: u32,
     /// Ground rules.
@@ -178,6 +185,9 @@ impl Default for StepStats {
             ahead: Duration::ZERO,
             ground: Duration::ZERO,
             solve: Duration::ZERO,
+            build: Duration::ZERO,
+            search: Duration::ZERO,
+            optimise: Duration::ZERO,
             atoms: 0,
             rules: 0,
             calls: 1,
@@ -186,6 +196,15 @@ impl Default for StepStats {
 }
 
 impl StepStats {
+    /// The step's stats with `solve` split by `times` and the solver's `build` time.
+    pub fn split(mut self, times: crate::reasoner::SolveTimes, build: Duration) -> StepStats {
+        let build = build.min(times.search);
+        self.build = build;
+        self.search = times.search - build;
+        self.optimise = times.optimise;
+        self
+    }
+
     /// The step's reasoning latency: waiting, grounding and solving.
     pub fn latency(&self) -> Duration {
         self.wait + self.ground + self.solve
@@ -209,62 +228,87 @@ fn diagnosis_text(s: &TraceStep) -> Vec<String> {
 
 /// The readable trace; `stats` adds per-step grounding/solving times and sizes.
 pub fn text(trace: &Trace, stats: bool) -> String {
-    let mut t = String::new();
-    let _ = writeln!(t, "== {}", trace.name);
+    let mut t = text_header(&trace.name);
     for s in &trace.steps {
-        let who = match s.actor {
-            Actor::Agent => "agent",
-            Actor::Controller => "controller",
-            Actor::Idle => "idle",
-        };
-        let result = if s.happened {
-            ""
-        } else {
-            "  (failed: it did not happen)"
-        };
-        let _ = writeln!(t, "step {:<2} {who:<10} {}{result}", s.step, s.action);
-        let _ = writeln!(t, "        observed   {}", observed(s).join(" "));
-        if s.actor == Actor::Agent {
-            let d = diagnosis_text(s);
-            let _ = writeln!(
-                t,
-                "        diagnosis  {}",
-                if d.is_empty() {
-                    "none".to_string()
-                } else {
-                    d.join(" ")
-                }
-            );
-            let _ = writeln!(t, "        believes   {}", s.beliefs.join(" "));
-        }
-        if !s.plan.is_empty() {
-            let _ = writeln!(t, "        plan       {}", s.plan.join(", "));
-        }
-        if !s.events.is_empty() {
-            let _ = writeln!(t, "        events     {} (unobserved)", s.events.join(" "));
-        }
-        if !s.impossible_events.is_empty() {
-            let _ = writeln!(
-                t,
-                "        impossible {} (not executable in the world's state: it did not happen)",
-                s.impossible_events.join(" ")
-            );
-        }
-        if let Some(n) = &s.note {
-            let _ = writeln!(t, "        note       {n}");
-        }
-        if let (true, Some(st)) = (stats, &s.stats) {
-            let _ = writeln!(
-                t,
-                "        stats      wait {:.2} ms, ground {:.2} ms, solve {:.2} ms, {} atoms, {} rules",
-                st.wait.as_secs_f64() * 1e3,
-                st.ground.as_secs_f64() * 1e3,
-                st.solve.as_secs_f64() * 1e3,
-                st.atoms,
-                st.rules
-            );
-        }
+        t.push_str(&text_step(s, stats));
     }
+    t.push_str(&text_summary(trace));
+    t
+}
+
+/// The first line of a readable trace.
+pub fn text_header(name: &str) -> String {
+    format!("== {name}\n")
+}
+
+/// The lines of one step of a readable trace (see [`text`]).
+pub fn text_step(s: &TraceStep, stats: bool) -> String {
+    let mut t = String::new();
+    let who = match s.actor {
+        Actor::Agent => "agent",
+        Actor::Controller => "controller",
+        Actor::Idle => "idle",
+    };
+    let result = if s.happened {
+        ""
+    } else {
+        "  (failed: it did not happen)"
+    };
+    let _ = writeln!(t, "step {:<2} {who:<10} {}{result}", s.step, s.action);
+    if s.actor != Actor::Idle {
+        let _ = writeln!(t, "        observed   {}", observed(s).join(" "));
+    }
+    if s.actor == Actor::Agent {
+        let d = diagnosis_text(s);
+        let _ = writeln!(
+            t,
+            "        diagnosis  {}",
+            if d.is_empty() {
+                "none".to_string()
+            } else {
+                d.join(" ")
+            }
+        );
+        let _ = writeln!(t, "        believes   {}", s.beliefs.join(" "));
+    }
+    if !s.plan.is_empty() {
+        let _ = writeln!(t, "        plan       {}", s.plan.join(", "));
+    }
+    if !s.events.is_empty() {
+        let _ = writeln!(t, "        events     {} (unobserved)", s.events.join(" "));
+    }
+    if !s.impossible_events.is_empty() {
+        let _ = writeln!(
+            t,
+            "        impossible {} (not executable in the world's state: it did not happen)",
+            s.impossible_events.join(" ")
+        );
+    }
+    if let Some(n) = &s.note {
+        let _ = writeln!(t, "        note       {n}");
+    }
+    if let (true, Some(st)) = (stats, &s.stats) {
+        let ms = |d: Duration| d.as_secs_f64() * 1e3;
+        let _ = writeln!(
+            t,
+            "        stats      wait {:.2} ms, ground {:.2} ms, solve {:.2} ms (build {:.2}, search {:.2}, optimise {:.2}), {} atoms, {} rules",
+            ms(st.wait),
+            ms(st.ground),
+            ms(st.solve),
+            ms(st.build),
+            ms(st.search),
+            ms(st.optimise),
+            st.atoms,
+            st.rules
+        );
+    }
+    t
+}
+
+/// The closing lines of a readable trace: how the run ended, the goals of a run with
+/// goal requests, the final state.
+pub fn text_summary(trace: &Trace) -> String {
+    let mut t = String::new();
     let how = match trace.outcome {
         Outcome::Finished => "finished",
         Outcome::OutOfSteps => "stopped at max_steps",
@@ -281,8 +325,22 @@ pub fn text(trace: &Trace, stats: bool) -> String {
         },
         trace.agent_actions().join(", ")
     );
+    if trace.goals.len() > 1 {
+        let _ = writeln!(t, "goals: {}", goals_text(&trace.goals));
+    }
     let _ = writeln!(t, "final state: {}", trace.final_state.join(" "));
     t
+}
+
+/// The goals of a run counted: how many arrived, were selected, ended, were reached.
+pub fn goals_text(goals: &[GoalRecord]) -> String {
+    let selected = goals.iter().filter(|g| g.selected.is_some()).count();
+    let ended = goals.iter().filter(|g| g.ended.is_some()).count();
+    let reached = goals.iter().filter(|g| g.reached).count();
+    format!(
+        "{} requested, {selected} selected, {ended} ended, {reached} reached",
+        goals.len()
+    )
 }
 
 /// The name of the JSON lines format, in its `start` record.
@@ -326,6 +384,9 @@ pub fn json_lines(trace: &Trace, stats: bool) -> String {
                 "wait_ms": st.wait.as_secs_f64() * 1e3,
                 "ground_ms": st.ground.as_secs_f64() * 1e3,
                 "solve_ms": st.solve.as_secs_f64() * 1e3,
+                "build_ms": st.build.as_secs_f64() * 1e3,
+                "search_ms": st.search.as_secs_f64() * 1e3,
+                "optimise_ms": st.optimise.as_secs_f64() * 1e3,
                 "atoms": st.atoms,
                 "rules": st.rules,
             }),
@@ -347,6 +408,20 @@ pub fn json_lines(trace: &Trace, stats: bool) -> String {
             "note": s.note,
             "stats": st,
         }));
+    }
+    // A run with goal requests: one record per goal, before the summary.
+    if trace.goals.len() > 1 {
+        for g in &trace.goals {
+            line(json!({
+                "type": "goal",
+                "scenario": trace.name,
+                "goal": g.goal,
+                "requested": g.requested,
+                "selected": g.selected,
+                "ended": g.ended,
+                "reached": g.reached,
+            }));
+        }
     }
     line(json!({
         "type": "summary",

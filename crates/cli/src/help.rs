@@ -89,7 +89,7 @@ fn column<T>(o: &Spec<T>) -> String {
 const USAGE: &str = "\
 usage: aspire [number] [options] [files]
        aspire al FILE.al...              print the ASP translation of AL files
-       aspire agent run [--json] [--stats] [FILE.toml|DIR]...
+       aspire agent run [--json] [--stats] [--trace] [FILE.toml|DIR]...
                                          run agent scenarios (default: the six
                                          robot scenarios of the built-in domain)
 ";
@@ -108,7 +108,7 @@ in the input, 1 an error in the command line.
 
 /// The help of `aspire agent`.
 pub const AGENT: &str = "\
-usage: aspire agent run [--json] [--stats] [--controller=ati|tp] [FILE.toml|DIR]...
+usage: aspire agent run [--json] [--stats] [--trace] [--controller=ati|tp] [FILE.toml|DIR]...
 
 Runs scenarios of the intentional agent: each scenario file (or every *.toml of a
 directory, in name order) is run step by step; without paths, the six robot scenarios
@@ -118,7 +118,12 @@ Options:
 
   --json         : print JSON lines (a start record, one record per step, a summary;
                    the schema is docs/agent-json.md)
-  --stats,-s     : print the grounding and solving times and sizes of each step
+  --stats,-s     : print the times of each step (wait, ground, solve split into
+                   build, search and optimise), its ground atoms and rules, and
+                   the process's memory (resident set, and its peak)
+  --trace        : print the whole trace of a long run (one past 1000 steps); a
+                   long run's text output is otherwise a progress line on standard
+                   error (when it is a terminal) and the run's summary
   --controller=C : who acts, whatever the scenarios say: ati (the intentional agent)
                    or tp (the traditional planner)
   --help,-h      : print this help and exit

@@ -20,6 +20,7 @@ macro_rules! eout {
     }};
 }
 
+mod agent;
 mod args;
 mod cpu;
 mod help;
@@ -50,7 +51,7 @@ pub(crate) fn err_text(text: &str) {
 }
 
 /// Writes text to standard output; `false` if it could not be written.
-fn out_text(text: &str) -> bool {
+pub(crate) fn out_text(text: &str) -> bool {
     let mut out = std::io::stdout().lock();
     out.write_all(text.as_bytes())
         .and_then(|_| out.flush())
@@ -210,17 +211,50 @@ fn run_al(args: &args::AlArgs) -> ExitCode {
     }
 }
 
-/// Reads a scenario file and runs it; the files its domain names are read relative to
-/// the scenario's directory.
-fn run_scenario_file(path: &std::path::Path, config: &aspire_agent::Config) -> AgentRun {
+/// A scenario to run: built in (by index) or a file.
+enum Job {
+    Builtin(usize),
+    File(std::path::PathBuf),
+}
+
+/// Reads a scenario file and runs it, its steps fed to `watch` as they are played; the
+/// files its domain names are read relative to the scenario's directory.
+fn run_scenario_file(
+    path: &std::path::Path,
+    config: &aspire_agent::Config,
+    watch: &mut agent::Watch,
+) -> AgentRun {
     let bytes = std::fs::read(path).map_err(|e| {
         let message = format!("{}: the scenario could not be read: {e}", path.display());
         (None, message)
     })?;
     let dir = path.parent().unwrap_or(std::path::Path::new("."));
     let read = |p: &std::path::Path| std::fs::read(p);
-    aspire_agent::run_bytes(&path.display().to_string(), bytes, dir, &read, config)
-        .map_err(agent_error)
+    let name = path.display().to_string();
+    run_streaming(&name, bytes, dir, &read, config, watch)
+}
+
+/// Runs a scenario read as `bytes`, its steps fed to `watch` (which keeps them).
+fn run_streaming(
+    name: &str,
+    bytes: Vec<u8>,
+    dir: &std::path::Path,
+    read: aspire_agent::ReadFile<'_>,
+    config: &aspire_agent::Config,
+    watch: &mut agent::Watch,
+) -> AgentRun {
+    // The scenario's name (for the progress line) is only known once it is read.
+    let label = name.to_string();
+    aspire_agent::run_bytes_streaming(
+        name,
+        bytes,
+        dir,
+        read,
+        config,
+        &mut |s| watch.step(s, &label),
+        false,
+    )
+    .map_err(agent_error)
 }
 
 /// A run of the agent: its trace, or the trace so far (if it started) and the message.
@@ -230,20 +264,17 @@ fn agent_error(e: aspire_agent::Error) -> (Option<Box<aspire_agent::Trace>>, Str
     (e.trace().cloned().map(Box::new), e.to_string())
 }
 
-/// `aspire agent run [--json] [--stats] [FILE|DIR]...`: run agent scenarios (the six
-/// built-in robot scenarios when no path is given; a directory means its `*.toml`
-/// files in name order).
+/// `aspire agent run [--json] [--stats] [--trace] [FILE|DIR]...`: run agent scenarios
+/// (the six built-in robot scenarios when no path is given; a directory means its
+/// `*.toml` files in name order), each printed when it ends ([`agent`]).
 fn run_agent(args: &args::AgentArgs) -> ExitCode {
-    let stats = args.stats;
     let config = aspire_agent::Config {
         controller: args.controller,
         ..aspire_agent::Config::default()
     };
-    let mut runs: Vec<AgentRun> = Vec::new();
+    let mut jobs: Vec<Job> = Vec::new();
     if args.paths.is_empty() {
-        for i in 0..aspire_agent::BUILTIN_SCENARIOS.len() {
-            runs.push(aspire_agent::run_builtin(i, &config).map_err(agent_error));
-        }
+        jobs.extend((0..aspire_agent::BUILTIN_SCENARIOS.len()).map(Job::Builtin));
     } else {
         for f in &args.paths {
             let path = std::path::Path::new(f);
@@ -259,17 +290,15 @@ fn run_agent(args: &args::AgentArgs) -> ExitCode {
                     }
                 };
                 entries.sort();
-                for p in entries {
-                    runs.push(run_scenario_file(&p, &config));
-                }
+                jobs.extend(entries.into_iter().map(Job::File));
             } else {
-                runs.push(run_scenario_file(path, &config));
+                jobs.push(Job::File(path.to_path_buf()));
             }
         }
     }
     let mut failed = false;
     let mut out = String::new();
-    let render = |t: &aspire_agent::Trace, out: &mut String| {
+    let render = |t: aspire_agent::Trace, watch: agent::Watch, out: &mut String| {
         // The warnings about a scenario go to standard error, before its trace.
         if !t.warnings.is_empty() {
             out_text(out);
@@ -278,20 +307,32 @@ fn run_agent(args: &args::AgentArgs) -> ExitCode {
                 err_text(&w.text);
             }
         }
-        if args.json {
-            out.push_str(&aspire_agent::trace::json_lines(t, stats));
-        } else {
-            out.push_str(&aspire_agent::trace::text(t, stats));
-            out.push('\n');
-        }
+        out.push_str(&watch.finish(t));
     };
-    for r in runs {
+    for job in jobs {
+        let mut watch = agent::Watch::new(args);
+        let r = match &job {
+            Job::Builtin(i) => {
+                let (name, text) = aspire_agent::BUILTIN_SCENARIOS[*i];
+                let dir = std::path::Path::new("domain/scenarios");
+                let bytes = text.as_bytes().to_vec();
+                run_streaming(
+                    name,
+                    bytes,
+                    dir,
+                    &aspire_agent::no_files,
+                    &config,
+                    &mut watch,
+                )
+            }
+            Job::File(p) => run_scenario_file(p, &config, &mut watch),
+        };
         match r {
-            Ok(t) => render(&t, &mut out),
+            Ok(t) => render(t, watch, &mut out),
             Err((partial, e)) => {
                 // A run that started stops with the trace of the steps before.
-                if let Some(t) = &partial {
-                    render(t, &mut out);
+                if let Some(t) = partial {
+                    render(*t, watch, &mut out);
                 }
                 out_text(&out);
                 out.clear();
@@ -303,6 +344,9 @@ fn run_agent(args: &args::AgentArgs) -> ExitCode {
                 failed = true;
             }
         }
+        // A scenario's trace is out before the next one runs.
+        out_text(&out);
+        out.clear();
     }
     out_text(&out);
     if failed {

@@ -174,15 +174,17 @@ impl Reasoner for Incremental {
         let joined = Instant::now();
         let mut session = self.joined(k)?;
         let wait = wait + joined.elapsed();
+        let build = half.build_time();
         session.ctl.restore_solver(half);
-        let best = best?;
+        let (best, times) = best?;
         let stats = StepStats {
             wait,
             ahead: std::mem::take(&mut session.ahead),
             ground,
             solve,
             ..StepStats::default()
-        };
+        }
+        .split(times, build);
         let decision = session.read(knowledge, best, stats, k, history);
         // The time step grounded ahead joins the session's program (its facts are not
         // among this step's shown atoms) in the worker, while the robot acts.

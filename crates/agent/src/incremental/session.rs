@@ -313,15 +313,17 @@ impl Session {
         let t1 = Instant::now();
         let held = self.held(history);
         let ctl = &mut self.ctl;
-        let best = reasoner::solve_keeping(held.as_deref(), k, |assumptions, on_model| {
-            ctl.solve(assumptions, &mut |_, m| on_model(m))
-        })?;
+        let (best, times) =
+            reasoner::solve_keeping(held.as_deref(), k, |assumptions, on_model| {
+                ctl.solve(assumptions, &mut |_, m| on_model(m))
+            })?;
         let stats = StepStats {
             ahead: std::mem::take(&mut self.ahead),
             ground,
             solve: t1.elapsed(),
             ..StepStats::default()
-        };
+        }
+        .split(times, Duration::ZERO);
         Ok(self.read(knowledge, best, stats, k, history))
     }
 

@@ -299,6 +299,11 @@ pub(crate) fn agent_stats(a: &mut AgentArgs, v: &str) -> Result<(), Bad> {
     Ok(())
 }
 
+pub(crate) fn agent_trace(a: &mut AgentArgs, v: &str) -> Result<(), Bad> {
+    a.trace = clasp::flag(v)?;
+    Ok(())
+}
+
 pub(crate) fn agent_controller(a: &mut AgentArgs, v: &str) -> Result<(), Bad> {
     a.controller = Some(aspire_agent::Controller::from_name(v).ok_or(Bad::Invalid)?);
     Ok(())

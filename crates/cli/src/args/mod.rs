@@ -301,7 +301,7 @@ pub struct AlArgs {
     pub help: bool,
 }
 
-/// `aspire agent run [--json] [--stats] [--controller=ati|tp] [FILE|DIR]…`.
+/// `aspire agent run [--json] [--stats] [--trace] [--controller=ati|tp] [FILE|DIR]…`.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct AgentArgs {
     /// Scenario files or directories (none: the built-in scenarios).
@@ -310,6 +310,8 @@ pub struct AgentArgs {
     pub json: bool,
     /// `--stats`: solver statistics per step.
     pub stats: bool,
+    /// `--trace`: the whole trace of a long run, not a progress line and a summary.
+    pub trace: bool,
     /// `--controller=ati|tp`: who acts, overriding the scenarios' `controller`.
     pub controller: Option<aspire_agent::Controller>,
     /// `--help`.
@@ -433,7 +435,7 @@ where
             }
             Some("--help" | "-h") if argv.len() == 2 => Ok(Command::AgentHelp),
             _ => Err(ArgError::Usage(format!(
-                "usage: aspire agent run [--json] [--stats] [--controller=ati|tp] [FILE.toml|DIR]...\n       {TRIALS_USAGE}"
+                "usage: aspire agent run [--json] [--stats] [--trace] [--controller=ati|tp] [FILE.toml|DIR]...\n       {TRIALS_USAGE}"
             ))),
         },
         _ => {

@@ -704,6 +704,7 @@ pub(crate) const AGENT: Table<AgentArgs> = Table {
     options: &[
         Spec::new("json", None, Flag, b::agent_json),
         Spec::new("stats", Some('s'), Flag, b::agent_stats),
+        Spec::new("trace", None, Flag, b::agent_trace),
         Spec::new("controller", None, Required, b::agent_controller),
         Spec::new("help", Some('h'), Flag, b::agent_help),
         Spec::new("path", None, Required, b::agent_path).many(),

@@ -289,6 +289,7 @@ impl Cumulative {
             half,
             config: self.ctl.options.solve.clone(),
             time_limit: self.ctl.time_limit,
+            build: std::time::Duration::ZERO,
         })
     }
 
@@ -315,9 +316,18 @@ pub struct LentSolver {
     half: Box<Half>,
     config: SolveConfig,
     time_limit: Option<std::time::Duration>,
+    /// The time its solve calls spent building the solver (the live program after
+    /// fact propagation) before searching.
+    build: std::time::Duration,
 }
 
 impl LentSolver {
+    /// The time the solve calls so far spent building the solver before they
+    /// searched (what a caller's timing of a call splits off as "build").
+    pub fn build_time(&self) -> std::time::Duration {
+        self.build
+    }
+
     /// Solves the program as it was when lent (as [`Cumulative::solve`] would then),
     /// under `assumptions`; `on_model` sees each model and returns `false` to stop.
     pub fn solve(
@@ -326,9 +336,11 @@ impl LentSolver {
         on_model: &mut dyn FnMut(&Model) -> bool,
     ) -> Result<SolveSummary, Error> {
         let half = &mut self.half;
+        let started = std::time::Instant::now();
         let s = half
             .live
             .synced(&mut half.solver, &self.config, self.time_limit)?;
+        self.build += started.elapsed();
         Ok(s.solve(assumptions, on_model))
     }
 }
