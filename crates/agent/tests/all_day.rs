@@ -144,6 +144,14 @@ pick = "random"
 repeat = true
 "#;
 
+/// The trace without its measured times (the rest is the same for a seed).
+fn without_times(mut t: Trace) -> Trace {
+    for s in &mut t.steps {
+        s.stats = None;
+    }
+    t
+}
+
 fn events(t: &Trace) -> Vec<String> {
     t.steps
         .iter()
@@ -159,8 +167,8 @@ fn repeating_interference_strikes_again_and_is_the_same_for_a_seed() {
         request(10, "loc(book2,office)"),
         request(20, "loc(book1,library)"),
     );
-    let a = run(&text).expect("runs");
-    let b = run(&text).expect("runs");
+    let a = without_times(run(&text).expect("runs"));
+    let b = without_times(run(&text).expect("runs"));
     assert_eq!(a, b);
     let locks = events(&a)
         .iter()
@@ -187,7 +195,7 @@ fn a_repeat_on_a_scripted_event_is_an_error() {
 fn request_errors_point_at_the_request() {
     let e = run(&format!("{BASE}{}", request(4, "loc(book3,office)"))).expect_err("rejected");
     assert!(
-        e.contains("t.toml:11:9-26: error: unknown fluent 'loc(book3,office)'"),
+        e.contains("t.toml:12:10-27: error: unknown fluent 'loc(book3,office)'"),
         "{e}"
     );
     let e = run(&format!(
@@ -195,15 +203,15 @@ fn request_errors_point_at_the_request() {
     ))
     .expect_err("rejected");
     assert!(
-        e.contains("t.toml:10:8-9: error: a [[request]] needs exactly one of `action`"),
+        e.contains("t.toml:11:8-9: error: a [[request]] needs exactly one of `action`"),
         "{e}"
     );
     let e = run(&format!("{BASE}\n[[request]]\nstep = 90\ngoal = [\"loc(book1,office)\"]\n"))
         .expect_err("rejected");
-    assert!(e.contains("t.toml:10:8-10: error: step must be in 0..=80, not 90"), "{e}");
+    assert!(e.contains("t.toml:11:8-10: error: step must be in 0..=80, not 90"), "{e}");
     let e = run(&format!("{BASE}\n[[request]]\nstep = 4\ngoal = []\n")).expect_err("rejected");
     assert!(
-        e.contains("t.toml:10:8-9: error: a [[request]]'s goal must name at least one fluent"),
+        e.contains("t.toml:11:8-9: error: a [[request]]'s goal must name at least one fluent"),
         "{e}"
     );
 }
