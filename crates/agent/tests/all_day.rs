@@ -54,7 +54,11 @@ fn goals_are_served_in_order_of_arrival_each_after_the_last_ended() {
         ]
     );
     // Each goal is selected at the step after the one before ended, in that order.
-    let selected: Vec<u32> = t.goals.iter().map(|g| g.selected.expect("selected")).collect();
+    let selected: Vec<u32> = t
+        .goals
+        .iter()
+        .map(|g| g.selected.expect("selected"))
+        .collect();
     assert_eq!(selected, selections(&t));
     for w in t.goals.windows(2) {
         assert_eq!(w[1].selected, w[0].ended.map(|e| e + 1), "{:?}", t.goals);
@@ -206,9 +210,14 @@ fn request_errors_point_at_the_request() {
         e.contains("t.toml:11:8-9: error: a [[request]] needs exactly one of `action`"),
         "{e}"
     );
-    let e = run(&format!("{BASE}\n[[request]]\nstep = 90\ngoal = [\"loc(book1,office)\"]\n"))
-        .expect_err("rejected");
-    assert!(e.contains("t.toml:11:8-10: error: step must be in 0..=80, not 90"), "{e}");
+    let e = run(&format!(
+        "{BASE}\n[[request]]\nstep = 90\ngoal = [\"loc(book1,office)\"]\n"
+    ))
+    .expect_err("rejected");
+    assert!(
+        e.contains("t.toml:11:8-10: error: step must be in 0..=80, not 90"),
+        "{e}"
+    );
     let e = run(&format!("{BASE}\n[[request]]\nstep = 4\ngoal = []\n")).expect_err("rejected");
     assert!(
         e.contains("t.toml:11:8-9: error: a [[request]]'s goal must name at least one fluent"),
@@ -239,5 +248,8 @@ fn the_traditional_planner_serves_one_goal() {
         request(3, "loc(book2,office)")
     );
     let e = run(&text).expect_err("rejected");
-    assert!(e.contains("goal requests are served by the intentional agent"), "{e}");
+    assert!(
+        e.contains("goal requests are served by the intentional agent"),
+        "{e}"
+    );
 }

@@ -109,7 +109,7 @@ impl Watch {
         }
         if self.trace {
             crate::out_text(&self.step_text(s, memory));
-        } else if self.tty && (s.step % 10 == 0) {
+        } else if self.tty && s.step.is_multiple_of(10) {
             let latency = s
                 .stats
                 .as_ref()
