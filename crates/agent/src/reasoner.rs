@@ -36,7 +36,7 @@ use crate::domain::Knowledge;
 use crate::error::Error;
 use crate::history::History;
 use crate::terms::{binary_at, import};
-use crate::trace::StepStats;
+use crate::trace::{SolveTimes, StepStats};
 use aspire_engine::{Atom, AtomLit, Control, Model, SolveSummary, Symbol, SymbolRef, SymbolTable};
 
 /// A reasoner: one decision per reasoning step.
@@ -215,17 +215,6 @@ pub fn held_symbols(history: &History, symbols: &mut SymbolTable) -> Vec<Symbol>
 /// `None` when one of them has no atom (the explanation cannot hold any more).
 pub fn held_atoms(held: &[Symbol], atom_of: impl Fn(Symbol) -> Option<Atom>) -> Option<Vec<Atom>> {
     held.iter().map(|&s| atom_of(s)).collect()
-}
-
-/// Where the time of a reasoning call's solve calls went: finding the best model, and
-/// proving it optimal (the rest of the call after its last model, and the whole of a
-/// second call that keeps the held explanation).
-#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
-pub struct SolveTimes {
-    /// From the start of the first call to its last model.
-    pub search: std::time::Duration,
-    /// The rest.
-    pub optimise: std::time::Duration,
 }
 
 /// The best model of a reasoning call at step `k`, by `solve` (one solve call under the

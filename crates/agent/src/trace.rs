@@ -197,7 +197,7 @@ impl Default for StepStats {
 
 impl StepStats {
     /// The step's stats with `solve` split by `times` and the solver's `build` time.
-    pub fn split(mut self, times: crate::reasoner::SolveTimes, build: Duration) -> StepStats {
+    pub fn split(mut self, times: SolveTimes, build: Duration) -> StepStats {
         let build = build.min(times.search);
         self.build = build;
         self.search = times.search - build;
@@ -209,6 +209,17 @@ impl StepStats {
     pub fn latency(&self) -> Duration {
         self.wait + self.ground + self.solve
     }
+}
+
+/// Where the time of a reasoning call's solve calls went: finding the best model, and
+/// proving it optimal (the rest of the call after its last model, and the whole of a
+/// second call that keeps the held explanation).
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub struct SolveTimes {
+    /// From the start of the first call to its last model.
+    pub search: Duration,
+    /// The rest.
+    pub optimise: Duration,
 }
 
 fn literal(f: &str, v: bool) -> String {

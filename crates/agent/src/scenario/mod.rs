@@ -64,7 +64,9 @@ pub use crate::item::Item;
 use crate::item::{from_toml, in_range, inner_span, item, span_of};
 use crate::trigger::Trigger;
 use aspire_base::{Diagnostics, FileId, SourceMap, Span};
-pub use script::{Event, GoalRequest, Report, Request};
+pub use script::{
+    DEFAULT_MAX_LEN, DEFAULT_MAX_STEPS, Event, GoalRequest, MAX_MAX_STEPS, Report, Request,
+};
 use script::{RawEvent, RawReport, RawRequest};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
@@ -210,13 +212,6 @@ struct RawAgent {
     #[serde(default)]
     told: Vec<Spanned<String>>,
 }
-
-/// The default plan-length bound.
-pub const DEFAULT_MAX_LEN: u32 = 8;
-/// The default bound on the loop.
-pub const DEFAULT_MAX_STEPS: u32 = 40;
-/// The largest `max_steps`.
-pub const MAX_MAX_STEPS: u32 = 1_000_000;
 
 /// [`in_range`] for a bound that is never negative.
 fn bounded(

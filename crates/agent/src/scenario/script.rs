@@ -16,12 +16,18 @@
 //! Items keep the span of every string, so that the later checks against the domain
 //! (an unknown fluent or action) point at the exact place.
 
-use super::{DEFAULT_MAX_STEPS, MAX_MAX_STEPS};
 use crate::item::{Item, inner_span, item, span_of};
 use crate::trigger::Trigger;
 use aspire_base::{Diagnostics, FileId, SourceMap};
 use serde::Deserialize;
 use toml::Spanned;
+
+/// The default plan-length bound.
+pub const DEFAULT_MAX_LEN: u32 = 8;
+/// The default bound on the loop.
+pub const DEFAULT_MAX_STEPS: u32 = 40;
+/// The largest `max_steps`.
+pub const MAX_MAX_STEPS: u32 = 1_000_000;
 
 /// An exogenous action at a step (`[[event]]`).
 #[derive(Clone, Debug, PartialEq, Eq)]
