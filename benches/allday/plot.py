@@ -98,10 +98,14 @@ def main():
     svg.append(f'<polyline points="{" ".join(points)}" fill="none" stroke="#c0392b" stroke-width="2"/>')
     if memory:
         top = max(p for _, _, p in memory) * 1.1
-        frame, at = panel(70, h + 100, w, h, last_step, top, "resident memory after each step (MB)", "MB")
+        frame, at = panel(70, h + 100, w, h, last_step, top, "resident memory after each step (MB; the largest of each bucket of steps)", "MB")
         svg += frame
-        step_by = max(1, len(memory) // 2000)
-        pts = [at(s, r) for s, r, _ in memory[::step_by]]
+        # The largest resident set of each bucket of steps, so that no peak is lost.
+        size = max(1, len(memory) // 1000)
+        pts = [
+            at(memory[i][0], max(r for _, r, _ in memory[i : i + size]))
+            for i in range(0, len(memory), size)
+        ]
         svg.append(
             '<polyline points="'
             + " ".join(f"{x:.1f},{y:.1f}" for x, y in pts)
