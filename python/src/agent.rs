@@ -47,6 +47,7 @@ fn trace<'py>(py: Python<'py>, t: &Trace) -> PyResult<Bound<'py, PyDict>> {
             match s.actor {
                 Actor::Agent => "agent",
                 Actor::Controller => "controller",
+                Actor::Idle => "idle",
             },
         )?;
         step.set_item("action", &s.action)?;
