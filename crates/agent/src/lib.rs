@@ -257,7 +257,30 @@ fn run(
         scenario::Controller::Ati => {
             control_loop::run_streaming(&scenario, &knowledge, &minds, config, on_step, keep)
         }
-        scenario::Controller::Tp => run_compiled(&scenario, &knowledge, config),
+        // The planner keeps its steps: they are handed on as the agent's are.
+        scenario::Controller::Tp => {
+            let mut hand_on = |t: &mut Trace| {
+                t.steps.iter().for_each(&mut *on_step);
+                if !keep {
+                    t.steps.clear();
+                }
+            };
+            match run_compiled(&scenario, &knowledge, config) {
+                Ok(mut t) => {
+                    hand_on(&mut t);
+                    Ok(t)
+                }
+                Err(Error::Stopped {
+                    step,
+                    mut trace,
+                    error,
+                }) => {
+                    hand_on(&mut trace);
+                    Err(Error::Stopped { step, trace, error })
+                }
+                Err(e) => Err(e),
+            }
+        }
     };
     match played {
         Ok(mut t) => {

@@ -59,7 +59,10 @@ fn a_long_run_prints_a_summary_unless_trace() {
     assert!(out.contains("peak memory"), "{out}");
     let (code, out, _) = aspire(&["agent", "run", "--trace", path]);
     assert_eq!(code, 0);
-    assert!(out.contains("\nstep 1150 controller select(my_goal)\n"), "{out}");
+    assert!(
+        out.contains("\nstep 1150 controller select(my_goal)\n"),
+        "{out}"
+    );
     assert!(out.contains("\nstep 1000 idle       wait\n"), "{out}");
     assert_eq!(out.matches("\nstep ").count() as u32, last_step(&out) + 1);
 }
@@ -67,7 +70,10 @@ fn a_long_run_prints_a_summary_unless_trace() {
 /// The `N` of `result: finished after N steps`.
 fn last_step(out: &str) -> u32 {
     let rest = out.split("finished after ").nth(1).expect("a result line");
-    rest.split(' ').next().and_then(|n| n.parse().ok()).expect("a number")
+    rest.split(' ')
+        .next()
+        .and_then(|n| n.parse().ok())
+        .expect("a number")
 }
 
 #[test]
@@ -78,10 +84,19 @@ fn a_short_run_with_goal_requests_prints_its_whole_trace() {
     let f = scenario("short", &text);
     let (code, out, _) = aspire(&["agent", "run", f.to_str().expect("a path")]);
     assert_eq!(code, 0);
-    assert!(out.contains("\nstep 30 controller select(my_goal)\n"), "{out}");
-    assert!(out.contains("\ngoals: 2 requested, 2 selected, 2 ended, 2 reached\n"), "{out}");
+    assert!(
+        out.contains("\nstep 30 controller select(my_goal)\n"),
+        "{out}"
+    );
+    assert!(
+        out.contains("\ngoals: 2 requested, 2 selected, 2 ended, 2 reached\n"),
+        "{out}"
+    );
     let (_, json, _) = aspire(&["agent", "run", "--json", f.to_str().expect("a path")]);
-    let goals = json.lines().filter(|l| l.contains("\"type\":\"goal\"")).count();
+    let goals = json
+        .lines()
+        .filter(|l| l.contains("\"type\":\"goal\""))
+        .count();
     assert_eq!(goals, 2, "{json}");
     assert!(json.contains("\"actor\":\"idle\""), "{json}");
 }
