@@ -397,6 +397,18 @@ fn stats_lines(ctl: &Control, level: u8) -> Vec<(String, String)> {
         v.push(("Constraints".into(), st.clauses.to_string()));
         v.push(("Weight".into(), st.weight_constraints.to_string()));
         v.push(("UFS atoms".into(), st.ufs_atoms.to_string()));
+        v.push(("UFS sets".into(), st.unfounded_sets.to_string()));
+        v.push(("Loop nogoods".into(), st.loop_nogoods.to_string()));
+        if st.minimality_tests > 0 {
+            v.push(("Minimality tests".into(), st.minimality_tests.to_string()));
+            v.push(("  Failed".into(), st.minimality_failures.to_string()));
+        }
+        if st.optimization_calls > 0 {
+            v.push(("Cores".into(), st.cores.to_string()));
+            v.push(("  Literals".into(), st.core_literals.to_string()));
+            v.push(("Opt calls".into(), st.optimization_calls.to_string()));
+            v.push(("BB finishes".into(), st.bb_finishes.to_string()));
+        }
         v.push((String::new(), String::new()));
     }
     v.extend(ground_stats_lines(ctl, level));
@@ -468,6 +480,14 @@ fn stats_tree(ctl: &Control) -> StatValue {
                 ("Propagations", Int(st.propagations)),
                 ("WeightConstraints", Int(st.weight_constraints)),
                 ("UfsAtoms", Int(st.ufs_atoms)),
+                ("UfsSets", Int(st.unfounded_sets)),
+                ("LoopNogoods", Int(st.loop_nogoods)),
+                ("MinimalityTests", Int(st.minimality_tests)),
+                ("MinimalityFailures", Int(st.minimality_failures)),
+                ("Cores", Int(st.cores)),
+                ("CoreLiterals", Int(st.core_literals)),
+                ("OptCalls", Int(st.optimization_calls)),
+                ("BbFinishes", Int(st.bb_finishes)),
                 ("Ground", ground),
             ]),
         ),

@@ -84,6 +84,10 @@ pub(crate) struct MinimalityCheck {
     /// Atoms of the SCCs with non-head-cycle-free rules.
     atoms: Vec<Lit>,
     rules: Vec<CheckRule>,
+    /// Total assignments tested (statistics).
+    pub(crate) tests: u64,
+    /// Tests that found an unfounded set (statistics).
+    pub(crate) failures: u64,
 }
 
 impl MinimalityCheck {
@@ -145,7 +149,12 @@ impl MinimalityCheck {
             });
         }
         let _ = non_hcf;
-        MinimalityCheck { atoms, rules }
+        MinimalityCheck {
+            atoms,
+            rules,
+            tests: 0,
+            failures: 0,
+        }
     }
 }
 
@@ -168,6 +177,7 @@ impl Propagator for MinimalityCheck {
         if m.is_empty() {
             return;
         }
+        self.tests += 1;
         // Variables of the check: one per atom of `m` (index in `m`).
         let mut sub = aspire_cdcl::Solver::default();
         sub.reserve_vars(m.len());
@@ -239,6 +249,7 @@ impl Propagator for MinimalityCheck {
         if sub.solve(&[]) != SolveResult::Sat {
             return;
         }
+        self.failures += 1;
         let unfounded: Vec<Lit> = (0..m.len())
             .filter(|&i| sub.value(aspire_cdcl::Var::new(i as u32).pos()) == Value::False)
             .map(|i| m[i])

@@ -281,6 +281,7 @@ impl Solver {
                 assume.extend(active.iter().map(|&i| !soft[i].lit));
                 let budget = self.config.core_budget;
                 self.sat.set_conflict_limit((budget > 0).then_some(budget));
+                self.opt_counters.calls += 1;
                 let r = self.sat_solve(&assume);
                 let over_budget = budget > 0 && self.sat.conflict_limit_hit();
                 self.sat.set_conflict_limit(None);
@@ -290,6 +291,7 @@ impl Solver {
                         // branch-and-bound, from the best model and the lower bound.
                         let base = assume_base(lits, &fixed);
                         let lb = lower + self.objective.levels[k].offset;
+                        self.opt_counters.bb_finishes += 1;
                         match self.finish_level_bb(
                             k,
                             &base,
@@ -347,6 +349,8 @@ impl Solver {
                             return (s, false);
                         }
                         core = self.shrink_core(&assume_base(lits, &fixed), &soft, core);
+                        self.opt_counters.cores += 1;
+                        self.opt_counters.core_literals += core.len() as u64;
                         let w = core
                             .iter()
                             .map(|&i| soft[i].weight)
@@ -515,6 +519,7 @@ impl Solver {
         let mut assume = base.to_vec();
         assume.extend(core.iter().map(|&i| !soft[i].lit));
         self.sat.set_conflict_limit(Some(1000));
+        self.opt_counters.calls += 1;
         let r = self.sat_solve(&assume);
         self.sat.set_conflict_limit(None);
         if r != SolveResult::Unsat {

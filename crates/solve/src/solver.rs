@@ -78,6 +78,32 @@ pub struct SolveStats {
     pub learnt: u64,
     /// Propagated literals.
     pub propagations: u64,
+    /// Unfounded sets found by the unfounded-set check (one per SCC and pass).
+    pub unfounded_sets: u64,
+    /// Atoms made false (or found true: a conflict) by a loop nogood of those sets.
+    pub loop_nogoods: u64,
+    /// Total assignments given to the minimality check of non-head-cycle-free parts.
+    pub minimality_tests: u64,
+    /// Minimality tests that found an unfounded set (the assignment was no answer set).
+    pub minimality_failures: u64,
+    /// Unsatisfiable cores found by core-guided optimisation.
+    pub cores: u64,
+    /// Soft literals in those cores, after shrinking.
+    pub core_literals: u64,
+    /// Calls of the CDCL core by the core-guided driver (each solve under assumptions,
+    /// and each shrinking attempt).
+    pub optimization_calls: u64,
+    /// Levels of core-guided optimisation finished by branch-and-bound.
+    pub bb_finishes: u64,
+}
+
+/// Counters of the optimisation drivers (`optimize.rs`).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct OptCounters {
+    pub(crate) cores: u64,
+    pub(crate) core_literals: u64,
+    pub(crate) calls: u64,
+    pub(crate) bb_finishes: u64,
 }
 
 /// A conflict-driven answer set solver.
@@ -127,6 +153,12 @@ pub struct Solver {
     pub(crate) body_buf: Vec<Lit>,
     pub(crate) num_bodies: usize,
     pub(crate) ufs_atoms: usize,
+    /// The unfounded-set checks (`unfounded.rs`), read for statistics.
+    pub(crate) ufs_props: Vec<PropId>,
+    /// The minimality checks of non-head-cycle-free parts (`minimal.rs`).
+    pub(crate) minimality_props: Vec<PropId>,
+    /// Counters of the optimisation drivers.
+    pub(crate) opt_counters: OptCounters,
     pub(crate) objective: Objective,
     /// The minimize propagator and the objective version it was built for.
     pub(crate) minimize: Option<(PropId, u64)>,
@@ -238,6 +270,9 @@ impl Solver {
             body_buf: Vec::new(),
             num_bodies: 0,
             ufs_atoms: 0,
+            ufs_props: Vec::new(),
+            minimality_props: Vec::new(),
+            opt_counters: OptCounters::default(),
             objective: Objective::default(),
             minimize: None,
             program_projection: None,
@@ -336,6 +371,14 @@ impl Solver {
             total.restarts += st.restarts;
             total.learnt += st.learnt;
             total.propagations += st.propagations;
+            total.unfounded_sets += st.unfounded_sets;
+            total.loop_nogoods += st.loop_nogoods;
+            total.minimality_tests += st.minimality_tests;
+            total.minimality_failures += st.minimality_failures;
+            total.cores += st.cores;
+            total.core_literals += st.core_literals;
+            total.optimization_calls += st.optimization_calls;
+            total.bb_finishes += st.bb_finishes;
         }
         total
     }
@@ -343,6 +386,20 @@ impl Solver {
     /// The sizes and counters of this thread.
     fn own_stats(&self) -> SolveStats {
         let st = self.sat.stats();
+        let (mut unfounded_sets, mut loop_nogoods) = (0, 0);
+        for &id in &self.ufs_props {
+            if let Some(u) = self.sat.propagator::<crate::unfounded::Unfounded>(id) {
+                unfounded_sets += u.found;
+                loop_nogoods += u.loop_nogoods;
+            }
+        }
+        let (mut minimality_tests, mut minimality_failures) = (0, 0);
+        for &id in &self.minimality_props {
+            if let Some(m) = self.sat.propagator::<crate::minimal::MinimalityCheck>(id) {
+                minimality_tests += m.tests;
+                minimality_failures += m.failures;
+            }
+        }
         SolveStats {
             atoms: (self.atom_lit.len() - 1) as u64,
             bodies: self.num_bodies as u64,
@@ -356,6 +413,14 @@ impl Solver {
             restarts: st.restarts,
             learnt: st.learnt_clauses,
             propagations: st.propagations,
+            unfounded_sets,
+            loop_nogoods,
+            minimality_tests,
+            minimality_failures,
+            cores: self.opt_counters.cores,
+            core_literals: self.opt_counters.core_literals,
+            optimization_calls: self.opt_counters.calls,
+            bb_finishes: self.opt_counters.bb_finishes,
         }
     }
 

@@ -463,7 +463,8 @@ impl Solver {
         self.step_scc.clear();
         if !non_hcf.is_empty() {
             let check = MinimalityCheck::new(self, &scc, p, non_hcf);
-            self.sat.add_propagator(Box::new(check));
+            let id = self.sat.add_propagator(Box::new(check));
+            self.minimality_props.push(id);
         }
         // Acyclicity of the `#edge` directives (`edge.rs`).
         self.add_edges(p);
@@ -704,6 +705,7 @@ impl Solver {
         }
         self.ufs_atoms += atoms.len();
         let check = Unfounded::new(atoms, bodies);
-        self.sat.add_propagator(Box::new(check));
+        let id = self.sat.add_propagator(Box::new(check));
+        self.ufs_props.push(id);
     }
 }

@@ -149,8 +149,10 @@ pub(crate) struct Unfounded {
     /// Loop nogood explanations: (decision level, antecedents).
     reasons: Vec<(u32, Vec<Lit>)>,
     stack: Vec<u32>,
-    /// Number of unfounded sets found (statistics).
+    /// Number of unfounded sets found, one per SCC and pass (statistics).
     pub(crate) found: u64,
+    /// Atoms made false, or found true (a conflict), by a loop nogood (statistics).
+    pub(crate) loop_nogoods: u64,
 }
 
 impl Unfounded {
@@ -170,6 +172,7 @@ impl Unfounded {
             reasons: Vec::new(),
             stack: Vec::new(),
             found: 0,
+            loop_nogoods: 0,
         };
         for b in 0..u.bodies.len() {
             for k in 0..u.bodies[b].heads.len() {
@@ -384,16 +387,27 @@ impl Unfounded {
 impl Unfounded {
     /// Makes the atoms of the unfounded set `set` false with reason `id`: the open ones
     /// first, to keep the conflict (a true atom) late. Returns `false` on a conflict.
-    fn falsify(atoms: &[UfsAtom], set: &[u32], id: u32, ctx: &mut Context<'_>) -> bool {
+    /// Counts each atom so made false (or found true) in `count`.
+    fn falsify(
+        atoms: &[UfsAtom],
+        set: &[u32],
+        id: u32,
+        ctx: &mut Context<'_>,
+        count: &mut u64,
+    ) -> bool {
         for &a in set {
             let l = atoms[a as usize].lit;
-            if ctx.value(l) == Value::Unassigned && !ctx.assign(!l, id) {
-                return false;
+            if ctx.value(l) == Value::Unassigned {
+                *count += 1;
+                if !ctx.assign(!l, id) {
+                    return false;
+                }
             }
         }
         for &a in set {
             let l = atoms[a as usize].lit;
             if ctx.value(l) == Value::True {
+                *count += 1;
                 ctx.assign(!l, id);
                 return false;
             }
@@ -522,7 +536,6 @@ impl Propagator for Unfounded {
         if unfounded.is_empty() {
             return;
         }
-        self.found += 1;
         unfounded.sort_unstable_by_key(|&a| (self.atoms[a as usize].scc, a));
         let mut in_set = std::mem::take(&mut self.in_set);
         let mut start = 0;
@@ -534,6 +547,7 @@ impl Propagator for Unfounded {
                 end += 1;
             }
             let set = &unfounded[start..end];
+            self.found += 1;
             let reason = self.loop_reason(set, &in_set, ctx.assignment());
             for &a in set {
                 in_set[a as usize] = false;
@@ -541,7 +555,7 @@ impl Propagator for Unfounded {
             let level = ctx.decision_level();
             let id = self.reasons.len() as u32;
             self.reasons.push((level, reason));
-            if !Self::falsify(&self.atoms, set, id, ctx) {
+            if !Self::falsify(&self.atoms, set, id, ctx, &mut self.loop_nogoods) {
                 break;
             }
             start = end;
