@@ -113,6 +113,30 @@ impl Solver {
         glue_of(&self.assign, &mut self.level_stamp, &mut self.stamp, lits)
     }
 
+    /// The glue of a clause added during the search: the distinct levels of its false
+    /// literals, and the current level for an open or true one (it is asserted or
+    /// satisfied there).
+    pub(crate) fn added_clause_glue(&mut self, lits: &[Lit]) -> u32 {
+        self.stamp += 1;
+        let dl = self.assign.decision_level() as usize;
+        if self.level_stamp.len() < dl + 1 {
+            self.level_stamp.resize(dl + 1, 0);
+        }
+        let mut n = 0;
+        for &l in lits {
+            let lv = if self.assign.is_false(l) {
+                self.assign.level(l.var()) as usize
+            } else {
+                dl
+            };
+            if self.level_stamp[lv] != self.stamp {
+                self.level_stamp[lv] = self.stamp;
+                n += 1;
+            }
+        }
+        n.max(1)
+    }
+
     /// 1-UIP analysis of `conflict` (literals in `self.reason_buf`). Leaves the learnt
     /// clause in `self.learnt` and returns `(backjump level, glue)`.
     pub(crate) fn analyze(&mut self, conflict_lits: &[Lit]) -> (u32, u32) {

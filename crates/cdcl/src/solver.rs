@@ -467,7 +467,14 @@ impl Solver {
                 }
                 let v0 = self.assign.value(c[0]);
                 let v1 = self.assign.value(c[1]);
-                let reason = self.store_clause(&c, learnt, c.len() as u32);
+                // A learnt clause of a propagator (a loop nogood) gets its glue as
+                // conflict analysis would count it, so that deletion treats it alike.
+                let glue = if learnt {
+                    self.added_clause_glue(&c)
+                } else {
+                    c.len() as u32
+                };
+                let reason = self.store_clause(&c, learnt, glue);
                 if v0 == Value::False {
                     self.pending_conflict.get_or_insert(match reason {
                         Reason::Binary(_) => Conflict::Binary(c[0], c[1]),

@@ -18,9 +18,13 @@
 //!   unsourced atom;
 //! - the propagator then looks for new sources for the atoms that lost theirs; the
 //!   non-false atoms left without source form an unfounded set `U`;
-//! - each atom `a` of `U` is made false with the *loop nogood* as its lazy reason:
-//!   `a → ⋁ { B : B external support of U }`, explained by the (true) negations of the
-//!   external bodies, all false. A true `a ∈ U` gives a conflict.
+//! - each atom `a` of `U` is made false by its *loop nogood*
+//!   `a → ⋁ { B : B external support of U }` (the external bodies, all false, are
+//!   collected once for the set: clasp's `common` reasons). For an open atom the
+//!   nogood is learnt as a clause: it propagates on its own in later parts of the
+//!   search, without the check, and is deleted like any learnt clause once it stops
+//!   being useful. A true `a ∈ U` is a conflict whose lazy reason is the nogood: no
+//!   clause is stored for it (as in clasp), the conflict's learnt clause takes its place.
 //!
 //! **Weight bodies** (clasp's extended bodies) need care: an internal literal may
 //! *circularly* depend on the body itself (`{b}. a :- 1 {a; b}.`: once `a` is sourced
@@ -146,9 +150,12 @@ pub(crate) struct Unfounded {
     dirty: bool,
     /// Scratch: membership of the unfounded set being reported.
     in_set: Vec<bool>,
-    /// Loop nogood explanations: (decision level, antecedents).
+    /// Lazy reasons of the conflicts (a true atom of an unfounded set): (decision level,
+    /// antecedents).
     reasons: Vec<(u32, Vec<Lit>)>,
     stack: Vec<u32>,
+    /// Scratch: the literals of one loop nogood.
+    clause: Vec<Lit>,
     /// Number of unfounded sets found, one per SCC and pass (statistics).
     pub(crate) found: u64,
     /// Atoms made false, or found true (a conflict), by a loop nogood (statistics).
@@ -171,6 +178,7 @@ impl Unfounded {
             in_set: vec![false; n],
             reasons: Vec::new(),
             stack: Vec::new(),
+            clause: Vec::new(),
             found: 0,
             loop_nogoods: 0,
         };
@@ -385,29 +393,37 @@ impl Unfounded {
 }
 
 impl Unfounded {
-    /// Makes the atoms of the unfounded set `set` false with reason `id`: the open ones
-    /// first, to keep the conflict (a true atom) late. Returns `false` on a conflict.
-    /// Counts each atom so made false (or found true) in `count`.
-    fn falsify(
-        atoms: &[UfsAtom],
-        set: &[u32],
-        id: u32,
-        ctx: &mut Context<'_>,
-        count: &mut u64,
-    ) -> bool {
+    /// Makes the atoms of the unfounded set `set`, whose loop nogoods have the
+    /// antecedents `reason`, false: the open ones through their loop nogood, learnt as
+    /// a clause; then a true one, if any, is the conflict, with the nogood as its lazy
+    /// reason. Returns `false` on a conflict.
+    fn falsify(&mut self, set: &[u32], reason: Vec<Lit>, ctx: &mut Context<'_>) -> bool {
+        let mut clause = std::mem::take(&mut self.clause);
+        let mut ok = true;
         for &a in set {
-            let l = atoms[a as usize].lit;
-            if ctx.value(l) == Value::Unassigned {
-                *count += 1;
-                if !ctx.assign(!l, id) {
-                    return false;
-                }
+            let l = self.atoms[a as usize].lit;
+            if ctx.value(l) != Value::Unassigned {
+                continue;
+            }
+            clause.clear();
+            clause.push(!l);
+            clause.extend(reason.iter().map(|&r| !r));
+            self.loop_nogoods += 1;
+            if !ctx.add_clause(&clause, true) {
+                ok = false;
+                break;
             }
         }
+        self.clause = clause;
+        if !ok {
+            return false;
+        }
         for &a in set {
-            let l = atoms[a as usize].lit;
+            let l = self.atoms[a as usize].lit;
             if ctx.value(l) == Value::True {
-                *count += 1;
+                self.loop_nogoods += 1;
+                let id = self.reasons.len() as u32;
+                self.reasons.push((ctx.decision_level(), reason));
                 ctx.assign(!l, id);
                 return false;
             }
@@ -552,10 +568,7 @@ impl Propagator for Unfounded {
             for &a in set {
                 in_set[a as usize] = false;
             }
-            let level = ctx.decision_level();
-            let id = self.reasons.len() as u32;
-            self.reasons.push((level, reason));
-            if !Self::falsify(&self.atoms, set, id, ctx, &mut self.loop_nogoods) {
+            if !self.falsify(set, reason, ctx) {
                 break;
             }
             start = end;
