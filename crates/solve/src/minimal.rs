@@ -5,12 +5,20 @@
 //! Gottlob 1995 show the check is co-NP-complete). Following the unfounded-free check
 //! of Gebser, Kaufmann, Schaub ("Advanced conflict-driven disjunctive answer set
 //! solving", IJCAI 2013) and of clasp and WASP, every total assignment `M` is checked
-//! with a second CDCL solver: is there `M' ⊊ M` (on the atoms of the affected SCCs,
-//! equal to `M` elsewhere) that satisfies the reduct `P^M`? If so, `U = M \ M'` is
-//! unfounded and, for each `a ∈ U`, the clause `¬a ∨ ⋁ wᵣ` is added, where `wᵣ`, for
-//! every rule `r` that could support `U` from outside (`H(r) ∩ U ≠ ∅`,
+//! for a non-empty *unfounded set* `U ⊆ M` of the atoms of the affected SCCs (Leone,
+//! Rullo, Scarcello 1997: no rule supports `U` from outside, i.e. with a body true on
+//! `M \ U` and no other head atom in `M \ U`); `M` is a minimal model of its reduct
+//! there iff there is none. For each `a ∈ U` the clause `¬a ∨ ⋁ wᵣ` is added, where
+//! `wᵣ`, for every rule `r` that could support `U` from outside (`H(r) ∩ U ≠ ∅`,
 //! `B⁺(r) ∩ U = ∅`), is a literal false under `M` that blocks it: its false body, or
 //! an atom of `H(r) \ U` that is true.
+//!
+//! **The tester** is a second CDCL solver built once (clasp's `NonHcfComponent`): its
+//! formula (see [`encode`]) describes the unfounded sets of *any* assignment, which it
+//! reads through input variables, one per variable of the main solver that the rules
+//! mention, set by assumptions at each test. Everything the tester learns holds for
+//! every later test, so the tests of one search share their work instead of starting
+//! afresh from the rules.
 //!
 //! **Partial shifting.** The check treats the atoms outside the affected SCCs as fixed,
 //! so their unfoundedness must be caught by the completion and the unfounded-set check.
@@ -27,7 +35,6 @@ use aspire_program::{Atom, AtomLit, Body, GroundProgram, HeadKind};
 
 use crate::graph::NONE;
 use crate::solver::Solver;
-use crate::translate::BodyDesc;
 
 impl Solver {
     /// The support of head atom `h` of a non-head-cycle-free rule with body literal
@@ -62,44 +69,83 @@ impl Solver {
     }
 }
 
-/// A rule of the checked part, with solver literals.
+/// A rule of the checked part, with solver literals; atoms of the part also carry their
+/// index in [`MinimalityCheck::atoms`].
 #[derive(Clone, Debug)]
 struct CheckRule {
     choice: bool,
-    head: Vec<Lit>,
-    /// Positive body atoms of the checked part (their solver literals), and the other
-    /// body literals (negative ones, and positive ones of atoms outside the part), which
-    /// the reduct evaluates under `M`. The split goes by atom, not by solver literal:
-    /// an atom outside the part may share (or negate) the literal of an atom inside it
-    /// (`substitute_atoms` in `translate.rs`).
-    pos: Vec<Lit>,
+    head: Vec<(Lit, u32)>,
+    /// Positive body atoms of the checked part, and the other body literals (negative
+    /// ones, and positive ones of atoms outside the part), which the reduct evaluates
+    /// under `M`. The split goes by atom, not by solver literal: an atom outside the
+    /// part may share (or negate) the literal of an atom inside it (`substitute_atoms`
+    /// in `translate.rs`).
+    pos: Vec<(Lit, u32)>,
     neg: Vec<Lit>,
-    /// Weight body: bound and (literal, weight, whether it is a positive literal of an
-    /// atom of the part).
-    weight: Option<(i64, Vec<(Lit, i64, bool)>)>,
+    /// Weight body: bound and (literal, weight, atom of the part or `NOT_IN`).
+    weight: Option<(i64, Vec<(Lit, i64, u32)>)>,
 }
 
-#[derive(Debug)]
+/// Marks a literal that is not an atom of the checked part.
+const NOT_IN: u32 = u32::MAX;
+
+/// The minimality check as a propagator, with its tester solver (see the module
+/// documentation).
 pub(crate) struct MinimalityCheck {
-    /// Atoms of the SCCs with non-head-cycle-free rules.
-    atoms: Vec<Lit>,
+    /// Atoms of the SCCs with non-head-cycle-free rules: their solver literal and their
+    /// output variable `u(a)` in the tester.
+    atoms: Vec<(Lit, Lit)>,
     rules: Vec<CheckRule>,
+    tester: aspire_cdcl::Solver,
+    /// The inputs: a variable of the main solver and its tester variable `x(v)`, true
+    /// iff `v` is true in `M`.
+    inputs: Vec<(aspire_cdcl::Var, Lit)>,
+    /// Scratch: the assumptions of one test.
+    assume: Vec<Lit>,
     /// Total assignments tested (statistics).
     pub(crate) tests: u64,
     /// Tests that found an unfounded set (statistics).
     pub(crate) failures: u64,
 }
 
+impl std::fmt::Debug for MinimalityCheck {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("MinimalityCheck")
+            .field("atoms", &self.atoms.len())
+            .field("rules", &self.rules.len())
+            .finish_non_exhaustive()
+    }
+}
+
+/// The tester's formula under construction: inputs by main variable.
+struct Tester {
+    solver: aspire_cdcl::Solver,
+    input_of: aspire_base::HashMap<aspire_cdcl::Var, Lit>,
+    inputs: Vec<(aspire_cdcl::Var, Lit)>,
+}
+
+impl Tester {
+    /// The tester literal that is true iff the main literal `l` is true in `M`.
+    fn input(&mut self, l: Lit) -> Lit {
+        let v = l.var();
+        let x = match self.input_of.get(&v) {
+            Some(&x) => x,
+            None => {
+                let x = self.solver.new_var().pos();
+                self.input_of.insert(v, x);
+                self.inputs.push((v, x));
+                x
+            }
+        };
+        if l.is_positive() { x } else { !x }
+    }
+}
+
 impl MinimalityCheck {
-    pub(crate) fn new(
-        s: &Solver,
-        scc: &[u32],
-        p: &GroundProgram,
-        non_hcf: Vec<(Vec<Atom>, Lit, BodyDesc)>,
-    ) -> Self {
+    pub(crate) fn new(s: &Solver, scc: &[u32], p: &GroundProgram, non_hcf: &[Vec<Atom>]) -> Self {
         let mut comps: Vec<u32> = non_hcf
             .iter()
-            .flat_map(|(h, _, _)| h.iter().map(|a| scc[a.get() as usize]))
+            .flat_map(|h| h.iter().map(|a| scc[a.get() as usize]))
             .collect();
         comps.retain(|&c| c != NONE);
         comps.sort_unstable();
@@ -108,24 +154,43 @@ impl MinimalityCheck {
             scc.get(a.get() as usize)
                 .is_some_and(|c| *c != NONE && comps.binary_search(c).is_ok())
         };
-        let atoms: Vec<Lit> = (1..s.atom_lit.len())
-            .filter(|&a| in_comp(Atom::new(a as u32)))
-            .map(|a| s.atom_lit[a])
-            .collect();
+        let mut index = vec![NOT_IN; s.atom_lit.len()];
+        let mut t = Tester {
+            solver: aspire_cdcl::Solver::default(),
+            input_of: aspire_base::HashMap::new(),
+            inputs: Vec::new(),
+        };
+        let mut atoms: Vec<(Lit, Lit)> = Vec::new();
+        for a in 1..s.atom_lit.len() {
+            if in_comp(Atom::new(a as u32)) {
+                index[a] = atoms.len() as u32;
+                // Outputs are decided true first: the search starts from the largest
+                // candidate set (all of `M`), from which the rules remove the atoms
+                // with external support, as the greatest unfounded set is computed;
+                // after that, saved phases start the next test from the last set.
+                let u = t.solver.new_var();
+                t.solver.set_phase(u, true);
+                atoms.push((s.atom_lit[a], u.pos()));
+            }
+        }
         let mut rules = Vec::new();
         for r in &p.rules {
             if !r.head.iter().any(|&h| in_comp(h)) {
                 continue;
             }
-            let head: Vec<Lit> = r
+            let at = |a: Atom| index[a.get() as usize];
+            let head: Vec<(Lit, u32)> = r
                 .head
                 .iter()
-                .map(|h| s.atom_lit[h.get() as usize])
+                .map(|&h| (s.atom_lit[h.get() as usize], at(h)))
                 .collect();
             let var = |l: AtomLit| l.is_positive() && in_comp(l.atom());
             let (pos, neg, weight) = match &r.body {
                 Body::Normal(ls) => (
-                    ls.iter().filter(|&&l| var(l)).map(|&l| s.lit(l)).collect(),
+                    ls.iter()
+                        .filter(|&&l| var(l))
+                        .map(|&l| (s.lit(l), at(l.atom())))
+                        .collect(),
                     ls.iter().filter(|&&l| !var(l)).map(|&l| s.lit(l)).collect(),
                     None,
                 ),
@@ -135,7 +200,10 @@ impl MinimalityCheck {
                     Some((
                         *bound,
                         lits.iter()
-                            .map(|w| (s.lit(w.lit), w.weight, var(w.lit)))
+                            .map(|w| {
+                                let i = if var(w.lit) { at(w.lit.atom()) } else { NOT_IN };
+                                (s.lit(w.lit), w.weight, i)
+                            })
                             .collect(),
                     )),
                 ),
@@ -148,13 +216,157 @@ impl MinimalityCheck {
                 weight,
             });
         }
-        let _ = non_hcf;
+        encode(&mut t, &atoms, &rules);
         MinimalityCheck {
             atoms,
             rules,
+            tester: t.solver,
+            inputs: t.inputs,
+            assume: Vec::new(),
             tests: 0,
             failures: 0,
         }
+    }
+}
+
+/// The tester's formula (clasp's `NonHcfComponent`; Gebser, Kaufmann, Schaub, IJCAI
+/// 2013): over outputs `u(a)` ("`a` is in the unfounded set `U`"), inputs `x(v)` and
+/// auxiliaries `k(a) ↔ x(a) ∧ ¬u(a)` ("`a` is true in `M` and kept"),
+/// - `U ⊆ M` and `U ≠ ∅`: `u(a) → x(a)`, `⋁ u(a)`;
+/// - for each rule and each head atom `a` of the part: `u(a)` implies that the rule is
+///   no external support of `U`: its reduct body fails on `M \ U` (a negative or outside
+///   literal false in `M`, a positive atom of the part false in `M` or in `U`), or,
+///   for a disjunction, another head atom is true in `M \ U`. A weight body fails when
+///   the weight of its literals true in `M \ U` (negative ones as in `M`) is below its
+///   bound: a fresh `s` with `(Σ ≥ bound) → s` stands for "it holds".
+fn encode(t: &mut Tester, atoms: &[(Lit, Lit)], rules: &[CheckRule]) {
+    let mut kept = vec![Lit::UNDEF; atoms.len()];
+    let mut kept_of = |t: &mut Tester, i: u32| -> Lit {
+        let i = i as usize;
+        if kept[i] == Lit::UNDEF {
+            let (a, u) = atoms[i];
+            let x = t.input(a);
+            let k = t.solver.new_var().pos();
+            t.solver.add_clause(&[!k, x]);
+            t.solver.add_clause(&[!k, !u]);
+            t.solver.add_clause(&[k, !x, u]);
+            kept[i] = k;
+        }
+        kept[i]
+    };
+    let mut some = Vec::with_capacity(atoms.len());
+    for &(a, u) in atoms {
+        let x = t.input(a);
+        t.solver.add_clause(&[!u, x]);
+        some.push(u);
+    }
+    t.solver.add_clause(&some);
+    let mut fails = Vec::new();
+    let mut clause = Vec::new();
+    for r in rules {
+        // The literals of which one is true iff the body fails on `M \ U`.
+        fails.clear();
+        match &r.weight {
+            None => {
+                for &l in &r.neg {
+                    let x = t.input(l);
+                    fails.push(!x);
+                }
+                for &(l, i) in &r.pos {
+                    let x = t.input(l);
+                    fails.push(!x);
+                    fails.push(atoms[i as usize].1);
+                }
+            }
+            Some((bound, lits)) => {
+                let mut terms = Vec::with_capacity(lits.len());
+                for &(l, w, i) in lits {
+                    let x = if i == NOT_IN {
+                        t.input(l)
+                    } else {
+                        kept_of(t, i)
+                    };
+                    terms.push((x, w));
+                }
+                let holds = t.solver.new_var().pos();
+                t.solver
+                    .add_weight_constraint(&terms, *bound, Reification::ImpliedBy(holds));
+                fails.push(!holds);
+            }
+        }
+        for (k, &(_, i)) in r.head.iter().enumerate() {
+            if i == NOT_IN {
+                continue;
+            }
+            clause.clear();
+            clause.push(!atoms[i as usize].1);
+            clause.extend_from_slice(&fails);
+            if !r.choice {
+                for (k2, &(o, j)) in r.head.iter().enumerate() {
+                    if k2 == k {
+                        continue;
+                    }
+                    let x = if j == NOT_IN {
+                        t.input(o)
+                    } else {
+                        kept_of(t, j)
+                    };
+                    clause.push(x);
+                }
+            }
+            t.solver.add_clause(&clause);
+        }
+    }
+}
+
+impl MinimalityCheck {
+    /// The loop clauses of the unfounded set `in_u` (by atom index) found under the
+    /// current assignment: `¬a ∨` witnesses of every external support of `U` (a false
+    /// body literal, or a true head atom outside `U`).
+    fn witnesses(&self, in_u: &[bool], val: &dyn Fn(Lit) -> bool, out: &mut Vec<Lit>) {
+        let member = |i: u32| i != NOT_IN && in_u[i as usize];
+        for r in &self.rules {
+            if !r.head.iter().any(|&(_, i)| member(i)) || r.pos.iter().any(|&(_, i)| member(i)) {
+                continue;
+            }
+            // The rule supports U externally unless its body is false or another head
+            // atom (outside U) is true.
+            if let Some(&(h, _)) = r
+                .head
+                .iter()
+                .find(|&&(h, i)| !r.choice && val(h) && !member(i))
+            {
+                out.push(!h);
+                continue;
+            }
+            match &r.weight {
+                None => {
+                    if let Some(l) = r
+                        .pos
+                        .iter()
+                        .map(|&(l, _)| l)
+                        .chain(r.neg.iter().copied())
+                        .find(|&l| !val(l))
+                    {
+                        out.push(l);
+                    } else {
+                        debug_assert!(
+                            false,
+                            "an external support of an unfounded set must be blocked"
+                        );
+                    }
+                }
+                Some((_, lits)) => {
+                    for &(l, _, i) in lits {
+                        if !val(l) && !member(i) {
+                            out.push(l);
+                        }
+                    }
+                }
+            }
+        }
+        out.sort_unstable();
+        out.dedup();
     }
 }
 
@@ -173,188 +385,47 @@ impl Propagator for MinimalityCheck {
 
     fn check(&mut self, ctx: &mut Context<'_>) {
         let val = |l: Lit| ctx.value(l) == Value::True;
-        let m: Vec<Lit> = self.atoms.iter().copied().filter(|&a| val(a)).collect();
-        if m.is_empty() {
+        if !self.atoms.iter().any(|&(a, _)| val(a)) {
             return;
         }
         self.tests += 1;
-        // Variables of the check: one per atom of `m` (index in `m`).
-        let mut sub = aspire_cdcl::Solver::default();
-        sub.reserve_vars(m.len());
-        let idx = |l: Lit| m.iter().position(|&x| x == l);
-        let in_atoms = |l: Lit| self.atoms.contains(&l);
-        // The value of a literal in M': atoms of the part are variables if true in M.
-        let eval = |l: Lit| -> V {
-            let a = if l.is_positive() { l } else { !l };
-            if in_atoms(a) {
-                match idx(a) {
-                    Some(i) => {
-                        let v = aspire_cdcl::Var::new(i as u32).pos();
-                        V::Var(if l.is_positive() { v } else { !v })
-                    }
-                    None => V::Const(!l.is_positive()),
-                }
-            } else {
-                V::Const(val(l))
+        // Inputs fixed at the root of the main solver are fixed for good: they become
+        // facts of the tester (clasp's `ComponentMap::simplify`), which simplifies its
+        // formula once instead of assuming them at every test.
+        let tester = &mut self.tester;
+        self.inputs.retain(|&(v, x)| {
+            if ctx.level(v) != 0 || ctx.value(v.pos()) == Value::Unassigned {
+                return true;
             }
-        };
-        for r in &self.rules {
-            // Reduct: negative literals are evaluated under M.
-            if !r.neg.iter().all(|&l| val(l)) {
-                continue;
-            }
-            let mut clause = Vec::new();
-            let mut satisfied = false;
-            for &h in &r.head {
-                if r.choice && !val(h) {
-                    continue;
-                }
-                match eval(h) {
-                    V::Const(true) => satisfied = true,
-                    V::Const(false) => {}
-                    V::Var(v) => clause.push(v),
-                }
-            }
-            if r.choice {
-                // `{h} :- B` contributes `h :- B⁺` for the true head atoms, one by one.
-                for &h in &r.head {
-                    if !val(h) {
-                        continue;
-                    }
-                    let mut c = Vec::new();
-                    let mut sat = false;
-                    match eval(h) {
-                        V::Const(true) => sat = true,
-                        V::Const(false) => {}
-                        V::Var(v) => c.push(v),
-                    }
-                    if !sat && body_clause(r, &eval, &val, &mut c, &mut sub) {
-                        sub.add_clause(&c);
-                    }
-                }
-                continue;
-            }
-            if satisfied {
-                continue;
-            }
-            if body_clause(r, &eval, &val, &mut clause, &mut sub) {
-                sub.add_clause(&clause);
-            }
+            tester.add_clause(&[if val(v.pos()) { x } else { !x }]);
+            false
+        });
+        self.assume.clear();
+        for &(v, x) in &self.inputs {
+            self.assume.push(if val(v.pos()) { x } else { !x });
         }
-        // Strictly smaller: some atom of M is false in M'.
-        let smaller: Vec<Lit> = (0..m.len())
-            .map(|i| aspire_cdcl::Var::new(i as u32).neg())
-            .collect();
-        sub.add_clause(&smaller);
-        if sub.solve(&[]) != SolveResult::Sat {
+        if self.tester.solve(&self.assume) != SolveResult::Sat {
             return;
         }
         self.failures += 1;
-        let unfounded: Vec<Lit> = (0..m.len())
-            .filter(|&i| sub.value(aspire_cdcl::Var::new(i as u32).pos()) == Value::False)
-            .map(|i| m[i])
+        let in_u: Vec<bool> = self
+            .atoms
+            .iter()
+            .map(|&(_, u)| self.tester.value(u) == Value::True)
             .collect();
-        // Loop clauses: ¬a ∨ witnesses of every external support of U.
         let mut witnesses = Vec::new();
-        for r in &self.rules {
-            if !r.head.iter().any(|h| unfounded.contains(h))
-                || r.pos.iter().any(|p| unfounded.contains(p))
-            {
+        self.witnesses(&in_u, &val, &mut witnesses);
+        let mut c = Vec::with_capacity(witnesses.len() + 1);
+        for (k, &(a, _)) in self.atoms.iter().enumerate() {
+            if !in_u[k] {
                 continue;
             }
-            // The rule supports U externally unless its body is false or another head
-            // atom (outside U) is true.
-            if let Some(&h) = r
-                .head
-                .iter()
-                .find(|&&h| !r.choice && val(h) && !unfounded.contains(&h))
-            {
-                witnesses.push(!h);
-                continue;
-            }
-            match &r.weight {
-                None => {
-                    if let Some(&l) = r.pos.iter().chain(&r.neg).find(|&&l| !val(l)) {
-                        witnesses.push(l);
-                    } else {
-                        debug_assert!(
-                            false,
-                            "an external support of an unfounded set must be blocked"
-                        );
-                    }
-                }
-                Some((_, lits)) => {
-                    for &(l, _, var) in lits {
-                        let outside = !var || !unfounded.contains(&l);
-                        if !val(l) && outside {
-                            witnesses.push(l);
-                        }
-                    }
-                }
-            }
-        }
-        witnesses.sort_unstable();
-        witnesses.dedup();
-        for &a in &unfounded {
-            let mut c = vec![!a];
-            c.extend(witnesses.iter().copied());
+            c.clear();
+            c.push(!a);
+            c.extend_from_slice(&witnesses);
             if !ctx.add_clause(&c, true) {
                 return;
             }
-        }
-    }
-}
-
-/// A literal's value in the candidate `M'`.
-enum V {
-    Const(bool),
-    Var(Lit),
-}
-
-/// Adds the negated reduct body (in `M'` terms) to `clause`; returns `false` if the
-/// body is false anyway (the rule is satisfied).
-fn body_clause(
-    r: &CheckRule,
-    eval: &dyn Fn(Lit) -> V,
-    val: &dyn Fn(Lit) -> bool,
-    clause: &mut Vec<Lit>,
-    sub: &mut aspire_cdcl::Solver,
-) -> bool {
-    match &r.weight {
-        None => {
-            for &p in &r.pos {
-                match eval(p) {
-                    V::Const(false) => return false,
-                    V::Const(true) => {}
-                    V::Var(v) => clause.push(!v),
-                }
-            }
-            true
-        }
-        Some((bound, lits)) => {
-            let mut bound = *bound;
-            let mut terms = Vec::new();
-            for &(l, w, var) in lits {
-                if var {
-                    match eval(l) {
-                        V::Const(true) => bound -= w,
-                        V::Const(false) => {}
-                        V::Var(v) => terms.push((v, w)),
-                    }
-                } else if val(l) {
-                    bound -= w;
-                }
-            }
-            if bound <= 0 {
-                return true;
-            }
-            if terms.iter().map(|t| t.1).sum::<i64>() < bound {
-                return false;
-            }
-            let t = sub.new_var().pos();
-            sub.add_weight_constraint(&terms, bound, Reification::ImpliedBy(t));
-            clause.push(!t);
-            true
         }
     }
 }

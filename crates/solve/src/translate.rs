@@ -434,7 +434,7 @@ impl Solver {
                                 self.supports[h.get() as usize].push((b, t.desc.clone()));
                             }
                         }
-                        non_hcf.push((head, t.body, t.desc));
+                        non_hcf.push(head);
                     }
                 }
             }
@@ -462,7 +462,7 @@ impl Solver {
         self.add_unfounded_check(&scc, n);
         self.step_scc.clear();
         if !non_hcf.is_empty() {
-            let check = MinimalityCheck::new(self, &scc, p, non_hcf);
+            let check = MinimalityCheck::new(self, &scc, p, &non_hcf);
             let id = self.sat.add_propagator(Box::new(check));
             self.minimality_props.push(id);
         }
