@@ -13,9 +13,9 @@
 
 use aspire_agent::Config;
 use aspire_agent::corridor::Corridor;
+use aspire_benches::step_latency;
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
-use std::time::Duration;
 
 #[global_allocator]
 static GLOBAL: mimalloc::MiMalloc = mimalloc::MiMalloc;
@@ -68,20 +68,6 @@ fn one_shot(c: &mut Criterion) {
         });
     }
     g.finish();
-}
-
-/// The mean latency of one reasoning step of the runs `run` makes, as criterion's
-/// routine: `iters` steps' worth of whole runs.
-fn step_latency(run: impl Fn() -> aspire_agent::Trace, iters: u64) -> Duration {
-    let (mut total, mut steps) = (Duration::ZERO, 0u64);
-    while steps < iters.max(1) {
-        let t = run();
-        for s in t.steps.iter().filter_map(|s| s.stats.as_ref()) {
-            total += s.latency();
-            steps += 1;
-        }
-    }
-    total.mul_f64(iters as f64 / steps as f64)
 }
 
 fn steps(c: &mut Criterion) {

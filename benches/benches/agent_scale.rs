@@ -17,6 +17,7 @@
 
 use aspire_agent::Config;
 use aspire_agent::corridor::Corridor;
+use aspire_benches::step_latency;
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::path::{Path, PathBuf};
 use std::time::Duration;
@@ -107,20 +108,6 @@ fn report(name: &str, t: &aspire_agent::Trace) {
             .map_or(0.0, |d| d.as_secs_f64() * 1e3),
         lat.last().map_or(0.0, |d| d.as_secs_f64() * 1e3),
     );
-}
-
-/// The mean latency of one reasoning step of the runs `run` makes, as criterion's
-/// routine: `iters` steps' worth of whole runs.
-fn step_latency(run: impl Fn() -> aspire_agent::Trace, iters: u64) -> Duration {
-    let (mut total, mut steps) = (Duration::ZERO, 0u64);
-    while steps < iters.max(1) {
-        let t = run();
-        for s in t.steps.iter().filter_map(|s| s.stats.as_ref()) {
-            total += s.latency();
-            steps += 1;
-        }
-    }
-    total.mul_f64(iters as f64 / steps as f64)
 }
 
 fn logistics(c: &mut Criterion) {

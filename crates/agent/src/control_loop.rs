@@ -318,18 +318,10 @@ impl Run<'_> {
         let (mut events, impossible_events) = t.split_events(Vec::new());
         events.extend(fired);
         let step = TraceStep {
-            step: k,
-            actor: Actor::Controller,
-            action: history.text(select),
-            happened: true,
             observed,
-            diagnosis: Vec::new(),
-            beliefs: Vec::new(),
-            plan: Vec::new(),
             events,
             impossible_events,
-            note: None,
-            stats: None,
+            ..TraceStep::bare(k, Actor::Controller, history.text(select))
         };
         self.records[g].selected = Some(k);
         self.current = g;
@@ -361,18 +353,10 @@ impl Run<'_> {
         let (mut happened, impossible_events) = t.split_events(events);
         happened.extend(fired);
         self.emit(TraceStep {
-            step: k,
-            actor: Actor::Idle,
-            action: "wait".to_string(),
-            happened: true,
-            observed: Vec::new(),
-            diagnosis: Vec::new(),
-            beliefs: Vec::new(),
-            plan: Vec::new(),
             events: happened,
             impossible_events,
             note,
-            stats: None,
+            ..TraceStep::bare(k, Actor::Idle, "wait".to_string())
         });
         Ok(())
     }
@@ -396,18 +380,10 @@ impl Run<'_> {
             let (mut events, impossible_events) = t.split_events(events);
             events.extend(fired);
             let step = TraceStep {
-                step: k,
-                actor: Actor::Controller,
-                action: history.text(a),
-                happened: true,
                 observed,
-                diagnosis: Vec::new(),
-                beliefs: Vec::new(),
-                plan: Vec::new(),
                 events,
                 impossible_events,
-                note: None,
-                stats: None,
+                ..TraceStep::bare(k, Actor::Controller, history.text(a))
             };
             self.emit(step);
             return Ok(Ended::Step);

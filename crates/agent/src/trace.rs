@@ -65,6 +65,27 @@ pub struct TraceStep {
     pub stats: Option<StepStats>,
 }
 
+impl TraceStep {
+    /// A step with nothing but its step, actor and action (it happened; nothing
+    /// observed, believed or planned), for the callers to fill in.
+    pub(crate) fn bare(step: u32, actor: Actor, action: String) -> TraceStep {
+        TraceStep {
+            step,
+            actor,
+            action,
+            happened: true,
+            observed: Vec::new(),
+            diagnosis: Vec::new(),
+            beliefs: Vec::new(),
+            plan: Vec::new(),
+            events: Vec::new(),
+            impossible_events: Vec::new(),
+            note: None,
+            stats: None,
+        }
+    }
+}
+
 /// A warning about a scenario or its domain (a law that holds for every value of a
 /// variable, a fluent the agent does not know at step 0, …), rendered.
 #[derive(Clone, Debug, PartialEq, Eq)]

@@ -91,6 +91,31 @@ pub enum DomainRef {
     },
 }
 
+impl DomainRef {
+    /// The domain a `domain` field names (`"robot"` or a path ending in `.al`, relative
+    /// to `dir`), and the span of its text; an error for anything else.
+    pub(crate) fn from_field(
+        raw: &Spanned<String>,
+        file: FileId,
+        dir: &Path,
+        diags: &mut Diagnostics,
+    ) -> (DomainRef, Span) {
+        let span = inner_span(file, raw);
+        let domain = match raw.get_ref().as_str() {
+            "robot" => DomainRef::Robot,
+            p if p.ends_with(".al") => DomainRef::File(dir.join(p)),
+            other => {
+                diags.error(
+                    span,
+                    format!("unknown domain '{other}': use \"robot\" or a path ending in .al"),
+                );
+                DomainRef::Robot
+            }
+        };
+        (domain, span)
+    }
+}
+
 /// Where the sensor model of a scenario comes from (`sensors`).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum SensorsRef {
@@ -241,18 +266,7 @@ pub fn parse_scenario(
         bounded(file, v, "max_steps", 1, i64::from(MAX_MAX_STEPS), diags)
     });
     let explicit_max_steps = raw.max_steps.is_some();
-    let domain_span = inner_span(file, &raw.domain);
-    let domain = match raw.domain.get_ref().as_str() {
-        "robot" => DomainRef::Robot,
-        p if p.ends_with(".al") => DomainRef::File(dir.join(p)),
-        other => {
-            diags.error(
-                domain_span,
-                format!("unknown domain '{other}': use \"robot\" or a path ending in .al"),
-            );
-            DomainRef::Robot
-        }
-    };
+    let (domain, domain_span) = DomainRef::from_field(&raw.domain, file, dir, diags);
     let (sensors, sensors_span) = match &raw.sensors {
         None => (SensorsRef::Default, domain_span),
         Some(v) => {

@@ -120,24 +120,6 @@ struct Tp<'a> {
     steps: Vec<TraceStep>,
 }
 
-/// A trace step with nothing but its step, actor and action.
-fn bare(step: u32, actor: Actor, action: String) -> TraceStep {
-    TraceStep {
-        step,
-        actor,
-        action,
-        happened: true,
-        observed: Vec::new(),
-        diagnosis: Vec::new(),
-        beliefs: Vec::new(),
-        plan: Vec::new(),
-        events: Vec::new(),
-        impossible_events: Vec::new(),
-        note: None,
-        stats: None,
-    }
-}
-
 impl Tp<'_> {
     fn events_at(&mut self, k: u32) -> Result<Vec<String>, Error> {
         let mut out = Vec::new();
@@ -190,7 +172,7 @@ impl Tp<'_> {
         }
         self.record_reports(0)?;
         let select = "select(my_goal)".to_string();
-        let mut step = bare(0, Actor::Controller, select.clone());
+        let mut step = TraceStep::bare(0, Actor::Controller, select.clone());
         step.observed = self.observed_at(0);
         let events = self.events_at(0)?;
         let mut actions = vec![select];
@@ -213,7 +195,7 @@ impl Tp<'_> {
                     self.abandoned = true;
                     self.plan.clear();
                 }
-                let mut step = bare(k, Actor::Controller, a.clone());
+                let mut step = TraceStep::bare(k, Actor::Controller, a.clone());
                 step.observed = observed;
                 let mut actions = vec![a];
                 actions.extend(events.iter().cloned());
@@ -223,7 +205,7 @@ impl Tp<'_> {
                 self.steps.push(step);
                 continue;
             }
-            let mut step = bare(k, Actor::Agent, String::new());
+            let mut step = TraceStep::bare(k, Actor::Agent, String::new());
             step.observed = observed;
             if self.plan.is_empty() {
                 let stop = if self.abandoned {

@@ -149,18 +149,7 @@ pub fn parse_spec(
 ) -> Option<Spec> {
     let text = &sources.file(file).text;
     let raw: RawSpec = from_toml(text, file, "trial specification", diags)?;
-    let domain_span = inner_span(file, &raw.domain);
-    let domain = match raw.domain.get_ref().as_str() {
-        "robot" => DomainRef::Robot,
-        p if p.ends_with(".al") => DomainRef::File(dir.join(p)),
-        other => {
-            diags.error(
-                domain_span,
-                format!("unknown domain '{other}': use \"robot\" or a path ending in .al"),
-            );
-            DomainRef::Robot
-        }
-    };
+    let (domain, domain_span) = DomainRef::from_field(&raw.domain, file, dir, diags);
     if raw.goal.is_empty() {
         diags.error(
             span_of(file, &raw.name),
