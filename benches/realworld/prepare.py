@@ -122,6 +122,18 @@ def extract_includes(mirror, cache, src, path, out, seen):
     return None
 
 
+def store(out, d, run):
+    """Writes the output of clingo's `run` to `out` (atomically: a half-written file is
+    never left behind), or returns the error of a failed run."""
+    if run.returncode not in (0, 10, 20, 30):
+        return "derive %s: %s" % (d["name"], run.stderr.decode(errors="replace")[-400:])
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    with open(out + ".part", "wb") as f:
+        f.write(run.stdout)
+    os.replace(out + ".part", out)
+    return None
+
+
 def derive_reify_gac(cache, data, d):
     """clingo's guess-and-check pipeline (examples/reify/gac/run.sh) up to the program
     that the last clingo call solves: the reified check program."""
@@ -145,13 +157,7 @@ def derive_reify_gac(cache, data, d):
                            ["-", get(d["guess_glue"])] + [get(f) for f in d["check"]],
                            input=guesses.encode(), stdout=subprocess.PIPE,
                            stderr=subprocess.PIPE)
-    if step2.returncode not in (0, 10, 20, 30):
-        return "derive %s: %s" % (d["name"], step2.stderr.decode(errors="replace")[-400:])
-    os.makedirs(os.path.dirname(out), exist_ok=True)
-    with open(out + ".part", "wb") as f:
-        f.write(step2.stdout)
-    os.replace(out + ".part", out)
-    return None
+    return store(out, d, step2)
 
 
 def derive_reify(cache, data, d):
@@ -166,13 +172,7 @@ def derive_reify(cache, data, d):
     r = subprocess.run(clingo_cmd() + ["--output=reify"] + d.get("options", []) + consts +
                        [get(f) for f in d["inputs"]], stdout=subprocess.PIPE,
                        stderr=subprocess.PIPE)
-    if r.returncode not in (0, 10, 20, 30):
-        return "derive %s: %s" % (d["name"], r.stderr.decode(errors="replace")[-400:])
-    os.makedirs(os.path.dirname(out), exist_ok=True)
-    with open(out + ".part", "wb") as f:
-        f.write(r.stdout)
-    os.replace(out + ".part", out)
-    return None
+    return store(out, d, r)
 
 
 def derived_inputs(d):

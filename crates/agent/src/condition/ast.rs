@@ -43,6 +43,22 @@ impl Pattern {
     }
 }
 
+/// `name` or `name(a1,...,an)`, as clingo prints a function term.
+fn write_fun(f: &mut fmt::Formatter<'_>, name: &str, args: &[impl fmt::Display]) -> fmt::Result {
+    f.write_str(name)?;
+    if !args.is_empty() {
+        f.write_str("(")?;
+        for (i, a) in args.iter().enumerate() {
+            if i > 0 {
+                f.write_str(",")?;
+            }
+            write!(f, "{a}")?;
+        }
+        f.write_str(")")?;
+    }
+    Ok(())
+}
+
 impl fmt::Display for Pattern {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
@@ -50,20 +66,7 @@ impl fmt::Display for Pattern {
             Pattern::Anon(_) => f.write_str("_"),
             Pattern::Int(i, _) => write!(f, "{i}"),
             Pattern::Str(s, _) => write!(f, "{s:?}"),
-            Pattern::Fun(name, args, _) => {
-                f.write_str(name)?;
-                if !args.is_empty() {
-                    f.write_str("(")?;
-                    for (i, a) in args.iter().enumerate() {
-                        if i > 0 {
-                            f.write_str(",")?;
-                        }
-                        write!(f, "{a}")?;
-                    }
-                    f.write_str(")")?;
-                }
-                Ok(())
-            }
+            Pattern::Fun(name, args, _) => write_fun(f, name, args),
         }
     }
 }
@@ -141,20 +144,7 @@ impl fmt::Display for Value {
         match self {
             Value::Int(i) => write!(f, "{i}"),
             Value::Str(s) => write!(f, "{s:?}"),
-            Value::Fun(name, args) => {
-                f.write_str(name)?;
-                if !args.is_empty() {
-                    f.write_str("(")?;
-                    for (i, a) in args.iter().enumerate() {
-                        if i > 0 {
-                            f.write_str(",")?;
-                        }
-                        write!(f, "{a}")?;
-                    }
-                    f.write_str(")")?;
-                }
-                Ok(())
-            }
+            Value::Fun(name, args) => write_fun(f, name, args),
         }
     }
 }
