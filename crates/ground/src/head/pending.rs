@@ -14,7 +14,13 @@
 //!   :- e, not c.` (gringo's translation), and a conjunctive disjunct `p(1;2)` an atom
 //!   that derives both, so that the disjunction reads `… ; e ; …`;
 //! - choice atoms that are facts are left out of the choice, and choices with the same
-//!   ground body are merged into one rule.
+//!   ground body are merged into one rule;
+//! - an atom whose classical complement is already a fact (`p` when `-p` is) is false
+//!   in every answer set (the implicit `:- p, -p.`): it is left out of a choice, and a
+//!   normal rule `p :- B.` becomes the constraint `:- B.`. The atom is not inserted,
+//!   so no rule is instantiated from it. In an action description this is what keeps
+//!   an action that the statics make impossible (`-occurs(a, I)` a fact) from
+//!   spreading, through every diagnosis candidate, into effects at every step.
 //!
 //! Invariant: after a flush every non-fact atom of a domain has a number.
 
@@ -67,6 +73,9 @@ pub struct Pending {
     /// same atom within one evaluation.
     pub(crate) facts: HashTable<u32>,
     pub(crate) scratch: Vec<Symbol>,
+    /// The classical complement of each predicate (`p/n` for `-p/n` and back), for the
+    /// first `complements.len()` domains: recomputed when predicates are added.
+    complements: Vec<Option<PredId>>,
 }
 
 impl Pending {
@@ -175,6 +184,9 @@ impl Pending {
         // The atoms of the choice rules emitted by this flush (rule index, atom), for
         // rules with more than one instance or element: a choice lists an atom once.
         let mut chosen: aspire_base::HashSet<(usize, Atom)> = aspire_base::HashSet::default();
+        if self.complements.len() != domains.len() {
+            self.complements = complements(domains);
+        }
         let rules = std::mem::take(&mut self.rules);
         for &r in &rules {
             positions.clear();
@@ -199,9 +211,25 @@ impl Pending {
                     positions.push((h.pred, u32::MAX));
                     continue;
                 }
-                let d = &mut domains[h.pred];
-                let n = d.arity();
+                let n = domains[h.pred].arity();
                 let args = &self.syms[h.args as usize..h.args as usize + n];
+                // An atom whose complement is a fact is false in every answer set:
+                // left out of a choice, and the head of a normal rule, which becomes a
+                // constraint. It does not enter its domain, so nothing is grounded
+                // from it (see the module doc).
+                let plain = h.sign == Sign::Pos && h.cond.0 == h.cond.1;
+                let single = r.kind == Kind::Disjunctive && r.heads.1 - r.heads.0 == 1;
+                if plain
+                    && (r.kind == Kind::Choice || single)
+                    && self.complements[h.pred.raw() as usize].is_some_and(|c| {
+                        let cd = &domains[c];
+                        cd.find(args).is_some_and(|i| cd.is_fact(i))
+                    })
+                {
+                    positions.push((h.pred, FALSE));
+                    continue;
+                }
+                let d = &mut domains[h.pred];
                 if h.sign == Sign::Pos {
                     let (pos, new) = d.insert(args);
                     grew |= new;
@@ -234,7 +262,7 @@ impl Pending {
                     let mut atoms = Vec::with_capacity(positions.len());
                     for &(p, pos) in &positions {
                         let d = &domains[p];
-                        if !d.is_fact(pos) {
+                        if pos != FALSE && !d.is_fact(pos) {
                             atoms.push(em.atom_of(d, pos));
                         }
                     }
@@ -271,6 +299,10 @@ impl Pending {
                         && heads[0].cond.0 == heads[0].cond.1;
                     if single {
                         let (p, pos) = positions[0];
+                        if pos == FALSE {
+                            em.rule(HeadKind::Disjunctive, Vec::new(), body.to_vec());
+                            continue;
+                        }
                         let d = &mut domains[p];
                         if body.is_empty() {
                             if d.set_fact(pos)
@@ -301,6 +333,27 @@ impl Pending {
         self.facts.clear();
         grew
     }
+}
+
+/// The position recorded for a head atom that is false because its complement is a
+/// fact (it has no position: it is not inserted).
+const FALSE: u32 = u32::MAX - 1;
+
+/// The classical complement of each domain's predicate, among `domains`.
+fn complements(domains: &IndexVec<PredId, Domain>) -> Vec<Option<PredId>> {
+    let index: aspire_base::HashMap<crate::ir::Sig, PredId> =
+        domains.iter_enumerated().map(|(p, d)| (d.sig, p)).collect();
+    domains
+        .iter()
+        .map(|d| {
+            index
+                .get(&crate::ir::Sig {
+                    negated: !d.sig.negated,
+                    ..d.sig
+                })
+                .copied()
+        })
+        .collect()
 }
 
 /// The disjuncts of a buffered disjunction, emitting the rules of its non-plain
