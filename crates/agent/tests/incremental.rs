@@ -150,3 +150,96 @@ fn the_robot_mind_splits_into_parts() {
     );
     assert!(split.is_ok(), "{:?}", split.err());
 }
+
+/// Runs `domain/examples/delivery/<file>` (its `domain` path read from the repository).
+fn run_delivery(file: &str, config: &Config) -> Trace {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let read = |p: &std::path::Path| std::fs::read(root.join(p));
+    let path = format!("domain/examples/delivery/{file}");
+    let bytes = read(std::path::Path::new(&path)).expect("the scenario file exists");
+    aspire_agent::run_bytes(
+        &path,
+        bytes,
+        std::path::Path::new("domain/examples/delivery"),
+        &read,
+        config,
+    )
+    .unwrap_or_else(|e| panic!("{path}: {e}"))
+}
+
+/// The delivery domain has an action that the statics rule out for most arguments
+/// (`impossible exo_block(X, Y) if -road(X, Y).`), which the incremental reasoner keeps
+/// out of its step and now parts (`incremental::never`): the runs must still be the
+/// one-shot runs, whose program has every instance.
+#[test]
+fn the_delivery_scenarios_incrementally() {
+    for file in [
+        "1-delivery.toml",
+        "2-blocked-road.toml",
+        "3-no-way-through.toml",
+    ] {
+        let one_shot = run_delivery(file, &config(false, 0));
+        same(&one_shot, &run_delivery(file, &Config::default()), file);
+        same(&one_shot, &run_delivery(file, &config(true, 0)), file);
+    }
+}
+
+/// The split of the delivery mind: the executability condition on statics alone
+/// yields its `aspire_never` rule in `base`, and the externals and the diagnosis
+/// candidates are guarded by it.
+#[test]
+fn the_statics_rule_out_actions_in_the_split() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let read = |p: &std::path::Path| std::fs::read(root.join(p));
+    let path = "domain/examples/delivery/2-blocked-road.toml";
+    let mut sources = aspire_base::SourceMap::new();
+    let text = String::from_utf8(read(std::path::Path::new(path)).expect("exists")).expect("utf-8");
+    let file = sources.add(path, text);
+    let mut diags = aspire_base::Diagnostics::new();
+    let scenario = aspire_agent::scenario::parse_scenario(
+        &sources,
+        file,
+        std::path::Path::new("domain/examples/delivery"),
+        &mut diags,
+    )
+    .expect("the scenario parses");
+    let knowledge = aspire_agent::domain::compile(&scenario, &mut sources, &read)
+        .expect("the delivery domain compiles");
+    let split = aspire_agent::incremental::split::split(
+        &knowledge.mind,
+        knowledge.aia_start,
+        &knowledge.mind_symbols,
+    )
+    .expect("the mind splits");
+    let text: Vec<String> = split
+        .program
+        .statements
+        .iter()
+        .map(|st| aspire_syntax::print::display(st, split.symbols.strings()).to_string())
+        .collect();
+    let mut never: Vec<&str> = text
+        .iter()
+        .filter(|s| s.starts_with("aspire_never("))
+        .map(String::as_str)
+        .collect();
+    never.sort_unstable();
+    // The domain's condition, and the Theory of Intentions' own: a minor goal is never
+    // abandoned (ti.al, `impossible abandon(G) if minor_goal(G).`).
+    assert_eq!(
+        never,
+        [
+            "aspire_never(abandon(G)) :- minor_goal(G).",
+            "aspire_never(exo_block(X,Y)) :- -road(X,Y).",
+        ]
+    );
+    assert!(
+        text.iter()
+            .any(|s| s.starts_with("r39(") && s.contains("not aspire_never(PEA)")),
+        "the diagnosis candidates are guarded"
+    );
+    assert!(
+        split
+            .declarations
+            .contains("#external occurs(A,aspire_t) : action(A), not aspire_never(A).")
+    );
+}

@@ -33,6 +33,7 @@
 //! When the mind cannot be split, [`Incremental::new`] says why
 //! ([`Error::Unsplittable`]) and the agent reasons one-shot.
 
+mod never;
 pub mod session;
 pub mod split;
 mod time;

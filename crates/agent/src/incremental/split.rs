@@ -96,9 +96,9 @@ pub const PAST_PARAM: &str = "aspire_i";
 const DECLARATIONS: &str = "\
 #program step(aspire_t).
 step(aspire_t).
-#external occurs(A,aspire_t) : action(A).
+#external occurs(A,aspire_t) : action(A), not aspire_never(A).
 #external impossible(A,aspire_t) : action(A).
-#external unobserved(PEA,aspire_t) : physical_exogenous_action(PEA).
+#external unobserved(PEA,aspire_t) : physical_exogenous_action(PEA), not aspire_never(PEA).
 #program now(aspire_k).
 #external current_step(aspire_k).
 explaining(aspire_k).
@@ -182,6 +182,9 @@ pub fn split(mind: &Program, aia_start: usize, symbols: &SymbolTable) -> Result<
     let now_name = id(s, "now");
     let past_param = id(s, PAST_PARAM);
     let past_name = id(s, "past");
+    let impossible = id(s, "impossible");
+    let occurs = id(s, "occurs");
+    let never = id(s, super::never::NEVER);
     let time = Time { preds: time_preds };
 
     // The AIA statements guarded by current_step, then those using what they define.
@@ -264,6 +267,11 @@ pub fn split(mind: &Program, aia_start: usize, symbols: &SymbolTable) -> Result<
             }
         };
         places_of.push(matches!(place, Place::Now(_)));
+        if matches!(place, Place::Step(_))
+            && let Some(r) = super::never::never_rule(st, impossible, step_name, never, &time.preds)
+        {
+            base.push(r);
+        }
         match place {
             Place::Base => base.push(st.clone()),
             Place::StepAt(c) => at.push((c, st.clone())),
@@ -286,6 +294,7 @@ pub fn split(mind: &Program, aia_start: usize, symbols: &SymbolTable) -> Result<
                     add_binding(&mut st, v, constant(now_param, sp));
                     rename_cr(&mut st, v);
                 }
+                super::never::guard_candidates(&mut st, occurs, never);
                 now.push(st);
             }
             Place::Past(p) => {
@@ -323,6 +332,7 @@ pub fn split(mind: &Program, aia_start: usize, symbols: &SymbolTable) -> Result<
     };
     let span = mind.statements.first().map(|s| s.span).unwrap_or_default();
     rename_now_local(mind, &places_of, &mut now, &declared, now_param);
+    out.statements.push(super::never::defined(never, span));
     out.statements.extend(base);
     out.statements.extend(declare);
     out.statements.push(decl(step_name, vec![step_param], span));
