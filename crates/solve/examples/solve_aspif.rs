@@ -60,6 +60,9 @@ fn main() {
     if let Ok(r) = std::env::var("ASPIRE_CORE_BUDGET") {
         config.core_budget = r.parse().expect("a number");
     }
+    if let Ok(r) = std::env::var("ASPIRE_CORE_LEVEL_BUDGET") {
+        config.core_level_budget = r.parse().expect("a number");
+    }
     if let Ok(r) = std::env::var("ASPIRE_RESTARTS") {
         config.cdcl.restarts = match r.as_str() {
             "luby" => aspire_cdcl::RestartPolicy::Luby,

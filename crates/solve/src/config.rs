@@ -110,6 +110,15 @@ pub struct SolveConfig {
     /// categories against 0, 2000 and 20000: without a switch assign-t32 takes more than
     /// 20 s, with 5000 about 3.6 s)
     pub core_budget: u64,
+    /// Conflicts that the core phase of one level of core-guided optimisation may take
+    /// over all its solve calls before the level is finished by branch-and-bound; 0
+    /// never switches. Weak cores of many small weights can raise the lower bound by
+    /// little per call, and then model-improving search closes the gap sooner.
+    /// [default: 20000] [range: 0..] (measured against 0 and 5000 on the optimisation
+    /// instances of both benchmark sets: without it Markov network learning takes more
+    /// than 200,000 conflicts, with 20000 about 35,000; 5000 cuts short the cores that
+    /// wsc-u55 and tsp-n12 need)
+    pub core_level_budget: u64,
     /// Atoms over which brave and cautious consequences are computed (the shown atoms,
     /// typically); `None` for all atoms. [default: None]
     pub consequence_atoms: Option<Vec<Atom>>,
@@ -137,6 +146,7 @@ impl Default for SolveConfig {
             opt_bounds: Vec::new(),
             opt_strategy: OptStrategy::default(),
             core_budget: 5_000,
+            core_level_budget: 20_000,
             consequence_atoms: None,
             domain: false,
             dom_mod: None,

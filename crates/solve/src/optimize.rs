@@ -18,10 +18,17 @@
 //! threshold drops to the next weight, and a model that satisfies all soft literals of
 //! the level has the cost of the lower bound: the level is optimal, and its cost is
 //! fixed by a weight constraint before the next level. Cores are shrunk by a quick
-//! pass that re-solves on the core alone (a limited form of core minimisation). A
-//! solve call that needs more than [`SolveConfig::core_budget`](crate::SolveConfig::core_budget) conflicts ends the
-//! core phase of its level, which is finished by branch-and-bound instead, with the
-//! lower bound and the cardinality outputs found so far (core-boosted linear search).
+//! pass that re-solves on the core alone (a limited form of core minimisation). A model
+//! whose cost meets the lower bound ends its level at once. A solve call that needs
+//! more than [`SolveConfig::core_budget`](crate::SolveConfig::core_budget) conflicts,
+//! or a core phase that has spent
+//! [`SolveConfig::core_level_budget`](crate::SolveConfig::core_level_budget) conflicts
+//! over all its calls, ends the core phase of its level, which is finished by
+//! branch-and-bound instead, with the lower bound and the cardinality outputs found so
+//! far (core-boosted linear search). The second budget is for objectives of many
+//! distinct small weights: there every core raises the lower bound by little, the
+//! calls stay cheap one by one, and thousands of them can be needed where
+//! model-improving search closes the gap in a fraction of the conflicts.
 //!
 //! **OptN** finds an optimum, then enumerates the models of optimal cost with the bound
 //! "not worse". **Enum** enumerates models within the given bounds. **Consequences**
@@ -272,6 +279,7 @@ impl Solver {
                 .collect();
             let mut lower = 0i64;
             let mut threshold = soft.iter().map(|s| s.weight).max().unwrap_or(0);
+            let level_start = self.sat.stats().conflicts;
             loop {
                 let mut assume: Vec<Lit> = lits.to_vec();
                 assume.extend(fixed.iter().copied());
@@ -279,11 +287,11 @@ impl Solver {
                     .filter(|&i| soft[i].weight >= threshold && soft[i].weight > 0)
                     .collect();
                 assume.extend(active.iter().map(|&i| !soft[i].lit));
-                let budget = self.config.core_budget;
-                self.sat.set_conflict_limit((budget > 0).then_some(budget));
+                let budget = self.call_budget(level_start);
+                self.sat.set_conflict_limit(budget);
                 self.opt_counters.calls += 1;
                 let r = self.sat_solve(&assume);
-                let over_budget = budget > 0 && self.sat.conflict_limit_hit();
+                let over_budget = budget.is_some() && self.sat.conflict_limit_hit();
                 self.sat.set_conflict_limit(None);
                 match r {
                     SolveResult::Unknown if over_budget => {
@@ -323,7 +331,13 @@ impl Solver {
                                 return (self.opt_summary(*count, SolveResult::Sat, &best), true);
                             }
                         }
+                        // A model whose cost meets the cores' lower bound is optimal
+                        // for the level, whatever strata are left.
+                        let reached = m.costs[k] <= lower + self.objective.levels[k].offset;
                         last_model = Some(m);
+                        if reached {
+                            break;
+                        }
                         // Lower the threshold, or finish the level.
                         let next = soft
                             .iter()
@@ -426,6 +440,24 @@ impl Solver {
             let _ = b;
         }
         (s, false)
+    }
+
+    /// The conflict limit of the next solve call of a level's core phase, which began
+    /// at `level_start` conflicts: the per-call budget, cut to what is left of the
+    /// level's budget (at least one conflict, so that a spent budget ends the phase at
+    /// the next conflict rather than never). `None`: no limit.
+    fn call_budget(&self, level_start: u64) -> Option<u64> {
+        let per_call = self.config.core_budget;
+        let level = self.config.core_level_budget;
+        let left = (level > 0).then(|| {
+            let used = self.sat.stats().conflicts - level_start;
+            level.saturating_sub(used).max(1)
+        });
+        match (per_call > 0, left) {
+            (true, Some(l)) => Some(per_call.min(l)),
+            (true, None) => Some(per_call),
+            (false, l) => l,
+        }
     }
 
     /// Finishes level `k` of core-guided optimisation by branch-and-bound (core-boosted

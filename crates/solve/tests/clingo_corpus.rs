@@ -85,10 +85,17 @@ fn check_models(r: &Reference, args: &[String], failures: &mut Vec<String>) -> O
     Some(has_min)
 }
 
-/// Checks the optimal models under `strategy`; `core_budget` 1 makes core-guided search
+/// Checks the optimal models under `strategy`; `budgets.0` 1 makes core-guided search
 /// finish every level by branch-and-bound right after its first core (the
-/// core-boosted path).
-fn check_optn(r: &Reference, strategy: OptStrategy, core_budget: u64, failures: &mut Vec<String>) {
+/// core-boosted path); a small `budgets.1` (the level's budget) switches after a few
+/// cores.
+fn check_optn(
+    r: &Reference,
+    strategy: OptStrategy,
+    budgets: (u64, u64),
+    failures: &mut Vec<String>,
+) {
+    let (core_budget, core_level_budget) = budgets;
     let Some((p, symbols)) = r.aspif.as_ref().and_then(|a| read_aspif(a)) else {
         return;
     };
@@ -97,6 +104,7 @@ fn check_optn(r: &Reference, strategy: OptStrategy, core_budget: u64, failures: 
         opt_mode: OptMode::OptN,
         opt_strategy: strategy,
         core_budget,
+        core_level_budget,
         ..SolveConfig::default()
     };
     let (got, models, summary) = solve_all(&p, &symbols, &config);
@@ -113,7 +121,7 @@ fn check_optn(r: &Reference, strategy: OptStrategy, core_budget: u64, failures: 
         || (r.models.is_empty() != (summary.models == 0))
     {
         failures.push(format!(
-            "{} ({strategy:?}, budget {core_budget}): {} optimal models with costs {costs:?}, clingo {} with {:?}",
+            "{} ({strategy:?}, budgets {core_budget}/{core_level_budget}): {} optimal models with costs {costs:?}, clingo {} with {:?}",
             r.file,
             optimal.len(),
             r.models.len(),
@@ -149,14 +157,16 @@ fn corpus_answer_sets_and_optima_equal_clingos() {
     let opt_refs = references(&opt_jobs);
     for r in &opt_refs {
         if r.exhausted {
-            check_optn(r, OptStrategy::Bb, 0, &mut failures);
+            let d = SolveConfig::default();
+            check_optn(r, OptStrategy::Bb, (0, 0), &mut failures);
             check_optn(
                 r,
                 OptStrategy::Usc,
-                SolveConfig::default().core_budget,
+                (d.core_budget, d.core_level_budget),
                 &mut failures,
             );
-            check_optn(r, OptStrategy::Usc, 1, &mut failures);
+            check_optn(r, OptStrategy::Usc, (1, 0), &mut failures);
+            check_optn(r, OptStrategy::Usc, (d.core_budget, 8), &mut failures);
         }
     }
     eprintln!(
