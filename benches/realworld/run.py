@@ -195,9 +195,17 @@ def verify_model(inst, s):
         return None, ""
     shows = set()
     plain_show = False
-    for f in inst["files"]:
+    # The #show directives of included files count too (asprilo keeps its output in one).
+    todo, seen = list(inst["files"]), set()
+    while todo:
+        f = todo.pop(0)
+        if f in seen or not os.path.isfile(f):
+            continue
+        seen.add(f)
         with open(f, errors="replace") as fh:
             text = fh.read()
+        todo += [os.path.join(os.path.dirname(f), m.group(1))
+                 for m in re.finditer(r'^\s*#include\s+"([^"]+)"\s*\.', text, re.M)]
         shows |= {(m.group(2), int(m.group(3)), m.group(1) != "-") for m in _SHOW.finditer(text)}
         if re.search(r"^\s*#show\s*[^./]*:", text, re.M) or re.search(r"^\s*#show\s+[^a-z-]", text, re.M):
             plain_show = True
