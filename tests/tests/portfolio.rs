@@ -14,6 +14,9 @@
 //!   `verify::outcome::cost`) and each model is an answer set, the last one is optimal,
 //!   and the summary's optimum is the witnesses' and `-t 1`'s.
 //!
+//! Every other program is solved by a portfolio that restarts after every conflict, so
+//! that its threads exchange learnt clauses in the one-answer-set races.
+//!
 //! `ASPIRE_PORTFOLIO_SEEDS=N` sets the number of programs per size (default 150).
 
 use aspire_program::{GroundProgram, SymbolTable};
@@ -45,15 +48,22 @@ fn run(solver: &mut Solver, config: &SolveConfig) -> (Vec<Model>, SolveSummary) 
 }
 
 fn solver(p: &GroundProgram, threads: usize) -> Solver {
+    solver_with(p, threads, aspire_solve::CdclConfig::default())
+}
+
+fn solver_with(p: &GroundProgram, threads: usize, cdcl: aspire_solve::CdclConfig) -> Solver {
     let config = SolveConfig {
         threads,
+        cdcl,
         ..SolveConfig::default()
     };
     Solver::new(p, &config).expect("a generated program is valid")
 }
 
-/// Checks one program; returns what went wrong.
-fn check(p: &GroundProgram, threads: usize) -> Result<(), String> {
+/// Checks one program; returns what went wrong. With `eager`, the portfolio restarts
+/// after every conflict, so that its threads exchange learnt clauses (at restarts)
+/// even on small programs.
+fn check(p: &GroundProgram, threads: usize, eager: bool) -> Result<(), String> {
     let checker = Checker::new(p);
     let is_answer_set = |m: &Model| {
         checker
@@ -61,7 +71,11 @@ fn check(p: &GroundProgram, threads: usize) -> Result<(), String> {
             .map_err(|why| format!("{:?} is not an answer set: {why:?}", m.atoms))
     };
     let mut one = solver(p, 1);
-    let mut many = solver(p, threads);
+    let mut core = aspire_solve::CdclConfig::default();
+    if eager {
+        core.luby_unit = 1;
+    }
+    let mut many = solver_with(p, threads, core);
     if many.threads() != threads {
         return Err(format!("{} threads instead of {threads}", many.threads()));
     }
@@ -182,8 +196,11 @@ fn family(name: &str, config: &GroundConfig) {
         let mut symbols = SymbolTable::new();
         let p = ground_program(seed, config, &mut symbols);
         let threads = 2 + (seed % 3) as usize;
-        if let Err(e) = check(&p, threads) {
-            failures.push(format!("{name} seed {seed} (-t {threads}): {e}"));
+        let eager = seed % 2 == 1;
+        if let Err(e) = check(&p, threads, eager) {
+            failures.push(format!(
+                "{name} seed {seed} (-t {threads}, eager {eager}): {e}"
+            ));
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));

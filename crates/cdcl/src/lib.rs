@@ -23,6 +23,8 @@
 //! - `search`: the flat search loop, assumptions and failed-assumption cores,
 //!   enumeration by flipping decisions;
 //! - `propagator`: the [`Propagator`] trait and its contract;
+//! - `exchange`: the [`ClauseExchange`] hooks through which solvers of one formula
+//!   share learnt clauses (export after analysis, import at restarts);
 //! - `check`: full invariant checkers for tests.
 //!
 //! # Example
@@ -46,6 +48,7 @@ pub mod check;
 mod clause;
 mod config;
 mod domain;
+mod exchange;
 mod heuristic;
 mod lit;
 mod pb;
@@ -64,6 +67,7 @@ mod weight;
 pub use assign::Assignment;
 pub use config::{Config, RestartPolicy};
 pub use domain::{Modification, Modifier};
+pub use exchange::ClauseExchange;
 pub use lit::{Lit, Value, Var};
 pub use propagator::{
     Context, PRIORITY_DEFAULT, PRIORITY_HIGH, PRIORITY_UNFOUNDED, PropId, Propagator,

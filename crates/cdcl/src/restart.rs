@@ -123,6 +123,7 @@ impl Solver {
         }
         let floor = self.bt_level;
         self.backtrack(floor);
+        self.import_shared();
     }
 }
 

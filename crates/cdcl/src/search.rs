@@ -264,6 +264,7 @@ impl Solver {
             self.heur.count_occurrences(&learnt);
         }
         self.stats.learnt_literals += learnt.len() as u64;
+        self.export_learnt(&learnt, glue);
         if learnt.len() == 1 {
             if target == 0 {
                 self.assign.assign(learnt[0], Reason::None);

@@ -134,6 +134,10 @@ pub struct Solver {
     pub(crate) conflicts_at_start: u64,
     /// Memory of an earlier solver for the per-literal lists of new variables.
     pub(crate) spare: Spare,
+    /// Where learnt clauses are shared with other solvers (`exchange.rs`), if anywhere.
+    pub(crate) exchange: Option<Box<dyn crate::exchange::ClauseExchange>>,
+    /// The literals of the clauses being imported.
+    pub(crate) import_buf: Vec<Lit>,
 }
 
 /// The memory of a solver worth keeping for the next one ([`Solver::into_spare`],
@@ -236,6 +240,8 @@ impl Solver {
             time_limit: None,
             conflicts_at_start: 0,
             spare: Spare::default(),
+            exchange: None,
+            import_buf: Vec::new(),
         }
     }
 
@@ -399,6 +405,17 @@ impl Solver {
     }
 
     pub(crate) fn add_clause_internal(&mut self, lits: &[Lit], learnt: bool) -> bool {
+        self.add_clause_glued(lits, learnt, None)
+    }
+
+    /// [`Solver::add_clause_internal`] with the glue of a learnt clause given (an
+    /// imported clause keeps its sender's), else counted here.
+    pub(crate) fn add_clause_glued(
+        &mut self,
+        lits: &[Lit],
+        learnt: bool,
+        glue: Option<u32>,
+    ) -> bool {
         if self.unsat {
             return false;
         }
@@ -469,7 +486,9 @@ impl Solver {
                 let v1 = self.assign.value(c[1]);
                 // A learnt clause of a propagator (a loop nogood) gets its glue as
                 // conflict analysis would count it, so that deletion treats it alike.
-                let glue = if learnt {
+                let glue = if let Some(g) = glue.filter(|_| learnt) {
+                    g
+                } else if learnt {
                     self.added_clause_glue(&c)
                 } else {
                     c.len() as u32

@@ -35,4 +35,8 @@ pub struct Stats {
     pub models: u64,
     /// Calls of `solve`.
     pub solves: u64,
+    /// Learnt clauses offered to a clause exchange (`exchange.rs`).
+    pub exported_offers: u64,
+    /// Clauses received from a clause exchange and added.
+    pub imported_clauses: u64,
 }

@@ -19,6 +19,7 @@
 //!   propagator, core-guided OLL, optimal-model enumeration;
 //! - `subset`: ⊆-minimal models over an atom set;
 //! - `portfolio`: `-t N` in compete mode, N differently configured solvers racing;
+//!   `exchange`: the short learnt clauses they share while racing for one answer set;
 //! - `solver`: the public [`Solver`].
 //!
 //! See [`Solver`] for an example.
@@ -29,6 +30,7 @@ mod config;
 mod domain;
 mod edge;
 mod enumerate;
+mod exchange;
 mod external;
 mod graph;
 mod minimal;

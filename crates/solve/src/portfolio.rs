@@ -19,7 +19,9 @@
 //!
 //! A solve call races only where the first answer *is* the answer:
 //! - one answer set (`models = 1`, no optimisation): the first model reported wins;
-//!   the first thread to prove unsatisfiability wins;
+//!   the first thread to prove unsatisfiability wins. While they race, the threads
+//!   exchange their short learnt clauses of low glue (`exchange.rs`, clasp's
+//!   `--distribute=conflict,4`), each importing the others' at its restarts;
 //! - optimisation (`opt`): each thread reports its improving models; the coordinator
 //!   passes on a model only if it is strictly better than every model passed on before,
 //!   so the caller sees strictly decreasing costs, as from one thread; the first thread
@@ -184,6 +186,14 @@ impl Solver {
             handler_stopped: false,
             finals: vec![None; n],
         };
+        let shared = crate::exchange::shares_clauses(self, &workers, optimize);
+        if let Some(vars) = shared {
+            let ends = crate::exchange::endpoints(n, vars);
+            let solvers = std::iter::once(&mut *self).chain(workers.iter_mut());
+            for (s, e) in solvers.zip(ends) {
+                s.sat.set_exchange(Some(Box::new(e)));
+            }
+        }
         let (tx, rx) = mpsc::channel::<Report>();
         std::thread::scope(|scope| {
             let solvers = std::iter::once(&mut *self).chain(workers.iter_mut());
@@ -204,6 +214,11 @@ impl Solver {
             // lowered only if the coordinator raised it.
             if k > 0 || (race.raised[k] && !race.user_stop) {
                 f.store(false, Ordering::Relaxed);
+            }
+        }
+        if shared.is_some() {
+            for s in std::iter::once(&mut *self).chain(workers.iter_mut()) {
+                s.sat.set_exchange(None);
             }
         }
         self.workers = workers;
