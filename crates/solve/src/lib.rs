@@ -20,12 +20,14 @@
 //! - `subset`: ⊆-minimal models over an atom set;
 //! - `portfolio`: `-t N` in compete mode, N differently configured solvers racing;
 //!   `exchange`: the short learnt clauses they share while racing for one answer set;
+//!   `bound`: the branch-and-bound bound they share while optimising;
 //! - `solver`: the public [`Solver`].
 //!
 //! See [`Solver`] for an example.
 
 #![allow(clippy::needless_range_loop, clippy::type_complexity)]
 
+mod bound;
 mod config;
 mod domain;
 mod edge;

@@ -26,9 +26,11 @@
 //!   passes on a model only if it is strictly better than every model passed on before,
 //!   so the caller sees strictly decreasing costs, as from one thread; the first thread
 //!   to end its search uninterrupted (it proved its last model optimal, or proved that
-//!   there is none) wins. Bounds are not shared between the threads: each searches on
-//!   its own until the winner stops it (clasp shares the bound; this is the simpler,
-//!   winner-takes-all variant).
+//!   there is none) wins. Under branch-and-bound (`--opt-strategy=bb`) the threads
+//!   share the bound as clasp's do (`bound.rs`): the cost of every model passed on
+//!   bounds every thread's search from then on, and a thread that exhausts its search
+//!   under it has proved the best model passed on optimal. The core-guided strategy
+//!   keeps no upper bound to share: its threads race on their own.
 //!
 //! Everything else (enumeration of several or all models, projection with more than
 //! one model, brave and cautious consequences, `optN`, bounded `enum`, ⊆-minimal models)
@@ -50,7 +52,8 @@ use std::time::Duration;
 
 use aspire_program::{AtomLit, GroundProgram};
 
-use crate::config::{EnumMode, OptMode, SolveConfig};
+use crate::bound::{Attached, SharedBound};
+use crate::config::{EnumMode, OptMode, OptStrategy, SolveConfig};
 use crate::model::{Model, Satisfiability, SolveSummary};
 use crate::solver::{SolveError, Solver};
 
@@ -120,6 +123,11 @@ pub(crate) fn build(
     Ok(first)
 }
 
+/// Whether the threads of an optimising race share their bound (`bound.rs`).
+fn shares_bound(config: &SolveConfig, optimize: bool) -> bool {
+    optimize && config.opt_mode == OptMode::Opt && config.opt_strategy == OptStrategy::Bb
+}
+
 /// Whether a solve call with `config` races (see the module comment).
 pub(crate) fn competes(config: &SolveConfig, optimize: bool) -> bool {
     config.enum_mode == EnumMode::Models
@@ -151,6 +159,8 @@ struct Race {
     /// Whether the caller's handler asked to stop.
     handler_stopped: bool,
     finals: Vec<Option<SolveSummary>>,
+    /// The bound the threads share (`bound.rs`), when they share one.
+    bound: Option<Arc<SharedBound>>,
 }
 
 impl Race {
@@ -185,6 +195,7 @@ impl Solver {
             best: None,
             handler_stopped: false,
             finals: vec![None; n],
+            bound: None,
         };
         let shared = crate::exchange::shares_clauses(self, &workers, optimize);
         if let Some(vars) = shared {
@@ -194,6 +205,15 @@ impl Solver {
                 s.sat.set_exchange(Some(Box::new(e)));
             }
         }
+        let bound = shares_bound(&self.config, optimize).then(|| Arc::new(SharedBound::default()));
+        let attached: Vec<Attached> = match &bound {
+            Some(b) => std::iter::once(&mut *self)
+                .chain(workers.iter_mut())
+                .map(|s| s.attach_shared_bound(b))
+                .collect(),
+            None => Vec::new(),
+        };
+        race.bound = bound;
         let (tx, rx) = mpsc::channel::<Report>();
         std::thread::scope(|scope| {
             let solvers = std::iter::once(&mut *self).chain(workers.iter_mut());
@@ -220,6 +240,10 @@ impl Solver {
             for s in std::iter::once(&mut *self).chain(workers.iter_mut()) {
                 s.sat.set_exchange(None);
             }
+        }
+        let solvers = std::iter::once(&mut *self).chain(workers.iter_mut());
+        for (s, a) in solvers.zip(attached) {
+            s.detach_shared_bound(a);
         }
         self.workers = workers;
         let (winner, summary) = race.summary(optimize);
@@ -248,6 +272,10 @@ impl Race {
                     self.reported += 1;
                     m.number = self.reported;
                     self.best = Some((m.costs.clone(), k));
+                    if let Some(b) = &self.bound {
+                        // Published only once passed on (see `bound.rs`).
+                        b.offer(&m.costs);
+                    }
                     if !optimize {
                         // The first answer set is the answer.
                         self.winner = Some(k);
@@ -314,9 +342,17 @@ impl Race {
             "a winner with models passed on at least one"
         );
         debug_assert!(
-            !optimize || s.models == 0 || Some(&s.costs) == best_costs.as_ref(),
-            "the winner's optimum is the best cost passed on"
+            !optimize
+                || s.models == 0
+                || Some(&s.costs) == best_costs.as_ref()
+                || (self.bound.is_some() && best_costs.as_ref().is_some_and(|b| *b < s.costs)),
+            "the winner's optimum is the best cost passed on (or, under a shared bound, \
+             its own models were beaten by another's)"
         );
+        if self.bound.is_some() && s.exhausted && self.reported > 0 {
+            // Exhausted under the shared bound: nothing beats the best passed on.
+            s.optimum_proven = true;
+        }
         s.models = self.reported;
         if s.models > 0 {
             s.result = Satisfiability::Sat;
