@@ -221,8 +221,9 @@ pub(crate) fn parallel_mode(a: &mut Args, v: &str) -> Result<(), Bad> {
 }
 
 /// `--share`, `--distribute`, `--integrate`, `--global-restarts`: they configure how
-/// parallel solvers cooperate; aspire's portfolio threads share nothing, so there is
-/// nothing to configure. The value is checked as clingo checks it.
+/// parallel solvers cooperate; aspire's portfolio threads share by fixed policies
+/// (`aspire-solve`'s `exchange` and `bound`), which these do not change. The value is
+/// checked as clingo checks it.
 pub(crate) fn parallel_only(
     v: &str,
     check: impl FnOnce(&mut Tokens<'_>) -> Option<()>,
