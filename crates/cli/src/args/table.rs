@@ -111,7 +111,7 @@ pub(crate) const CLINGO: Table<Args> = Table {
             "<arg>",
             "Configure physical sharing of constraints [auto]\n\
             <arg>: {auto|problem|learnt|all}\n  \
-            (no effect: aspire's portfolio threads share nothing)",
+            (no effect: each thread keeps its own copy of the problem)",
         ),
         no("learn-explicit", Flag, |_, _| {
             refuse("learning always uses aspire's implication graph")
@@ -173,7 +173,7 @@ pub(crate) const CLINGO: Table<Args> = Table {
             SOLVING,
             "<X>",
             "Configure global restart policy\n  \
-            (no effect: aspire's portfolio threads share nothing)",
+            (no effect: aspire's threads restart on their own)",
         ),
         o("distribute", Required, |_, v| {
             b::parallel_only(v, |t| {
@@ -194,7 +194,8 @@ pub(crate) const CLINGO: Table<Args> = Table {
             SOLVING,
             "<arg>",
             "Configure nogood distribution [conflict,global,4]\n  \
-            (no effect: aspire's portfolio threads share nothing)",
+            (no effect: threads racing for one answer set always send\n  \
+            learnt clauses of glue 4 or less)",
         ),
         o("integrate", Required, |_, v| {
             b::parallel_only(v, |t| {
@@ -209,7 +210,7 @@ pub(crate) const CLINGO: Table<Args> = Table {
             SOLVING,
             "<arg>",
             "Configure nogood integration [gp]\n  \
-            (no effect: aspire's portfolio threads share nothing)",
+            (no effect: a thread adds what it received at its next restart)",
         ),
         a("enum-mode", 'e', Required, b::enum_mode)
             .support(Mapped)
