@@ -11,7 +11,10 @@ use aspire_solve::{Model, SolveConfig, SolveSummary, Solver};
 
 /// The shared folder, if present.
 pub fn shared_dir() -> Option<PathBuf> {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared");
+    // `ASPIRE_SHARED` names the place as for `.ci/run` and the other tests.
+    let p = std::env::var_os("ASPIRE_SHARED")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared"));
     if p.is_dir() {
         Some(p)
     } else {
