@@ -6,30 +6,7 @@
 
 mod support;
 
-use support::ground_text;
-
-/// The sorted lines of the ground program of `text`, without the `#show` table.
-fn ground_lines(text: &str) -> Vec<String> {
-    let out = ground_text(text);
-    let ground = out
-        .split("% ground\n")
-        .nth(1)
-        .expect("the ground section is there");
-    let mut lines: Vec<String> = ground
-        .lines()
-        .take_while(|l| !l.starts_with("% messages"))
-        .filter(|l| !l.starts_with("#show"))
-        .map(str::to_string)
-        .collect();
-    lines.sort();
-    lines
-}
-
-fn sorted(lines: &[&str]) -> Vec<String> {
-    let mut v: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
-    v.sort();
-    v
-}
+use support::{ground_lines, ground_text, sorted};
 
 /// `q(2)` cannot hold beside the fact `-q(2)`: its rule becomes the constraint on its
 /// body, and `e(2)`, which only `q(2)` could derive, gets no rule at all.

@@ -4,30 +4,7 @@
 
 mod support;
 
-use support::ground_text;
-
-/// The lines of the ground program (without the `#show` table) for `text`.
-fn ground_lines(text: &str) -> Vec<String> {
-    let out = ground_text(text);
-    let ground = out
-        .split("% ground\n")
-        .nth(1)
-        .expect("the ground section is there");
-    let mut lines: Vec<String> = ground
-        .lines()
-        .take_while(|l| !l.starts_with("% messages"))
-        .filter(|l| !l.starts_with("#show"))
-        .map(str::to_string)
-        .collect();
-    lines.sort();
-    lines
-}
-
-fn sorted(lines: &[&str]) -> Vec<String> {
-    let mut v: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
-    v.sort();
-    v
-}
+use support::{ground_lines, ground_text, sorted};
 
 /// Nested absolute values are read as clingo reads them (`||1||` once was a syntax
 /// error: the inner `|` closed the outer term).

@@ -38,7 +38,7 @@
 use super::time::Pred;
 use aspire_base::{Span, StrId};
 use aspire_syntax::ast::{
-    Atom, BodyLiteral, Head, Literal, LiteralKind, Sign, Signature, Statement, StatementKind,
+    Atom, BodyLiteral, Head, Literal, LiteralKind, Sign, Signature, Statement, StatementKind, Term,
     TermKind,
 };
 use aspire_syntax::visit;
@@ -108,13 +108,7 @@ pub(super) fn never_rule(
         return None;
     }
     let span = st.span;
-    let atom = Atom {
-        span,
-        name: never,
-        negated: false,
-        args: vec![head.args[0].clone()],
-        pool: Vec::new(),
-    };
+    let atom = never_atom(never, &head.args[0], span);
     let mut rule = r.clone();
     rule.head = Head::Literal(Literal {
         span,
@@ -151,18 +145,23 @@ pub(super) fn guard_candidates(st: &mut Statement, occurs: StrId, never: StrId) 
         return;
     }
     let span = cr.span;
-    let atom = Atom {
-        span,
-        name: never,
-        negated: false,
-        args: vec![head.args[0].clone()],
-        pool: Vec::new(),
-    };
+    let atom = never_atom(never, &head.args[0], span);
     cr.body.push(BodyLiteral::Literal(Literal {
         span,
         sign: Sign::Not,
         kind: LiteralKind::Atom(atom),
     }));
+}
+
+/// The atom `aspire_never(t)`.
+fn never_atom(never: StrId, t: &Term, span: Span) -> Atom {
+    Atom {
+        span,
+        name: never,
+        negated: false,
+        args: vec![t.clone()],
+        pool: Vec::new(),
+    }
 }
 
 /// `#defined aspire_never/1.`, so that a mind without such rules raises no message.

@@ -74,3 +74,28 @@ pub fn ground_text_with(text: &str, config: Config) -> String {
     }
     out
 }
+
+/// The sorted lines of the ground program of `text`, without the `#show` table, so
+/// that rule order does not matter.
+pub fn ground_lines(text: &str) -> Vec<String> {
+    let out = ground_text(text);
+    let ground = out
+        .split("% ground\n")
+        .nth(1)
+        .expect("the ground section is there");
+    let mut lines: Vec<String> = ground
+        .lines()
+        .take_while(|l| !l.starts_with("% messages"))
+        .filter(|l| !l.starts_with("#show"))
+        .map(str::to_string)
+        .collect();
+    lines.sort();
+    lines
+}
+
+/// `lines` as owned strings, sorted, to compare with [`ground_lines`].
+pub fn sorted(lines: &[&str]) -> Vec<String> {
+    let mut v: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
+    v.sort();
+    v
+}
