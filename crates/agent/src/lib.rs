@@ -265,26 +265,17 @@ fn run(
                     t.steps.clear();
                 }
             };
-            match run_compiled(&scenario, &knowledge, config) {
-                Ok(mut t) => {
-                    hand_on(&mut t);
-                    Ok(t)
-                }
-                Err(Error::Stopped {
-                    step,
-                    mut trace,
-                    error,
-                }) => {
-                    hand_on(&mut trace);
-                    Err(Error::Stopped { step, trace, error })
-                }
-                Err(e) => Err(e),
-            }
+            with_trace(run_compiled(&scenario, &knowledge, config), &mut hand_on)
         }
     };
+    with_trace(played, |t| t.warnings = warnings)
+}
+
+/// Applies `f` to the trace of a run, whether it ended or stopped with an error.
+fn with_trace(played: Result<Trace, Error>, f: impl FnOnce(&mut Trace)) -> Result<Trace, Error> {
     match played {
         Ok(mut t) => {
-            t.warnings = warnings;
+            f(&mut t);
             Ok(t)
         }
         Err(Error::Stopped {
@@ -292,7 +283,7 @@ fn run(
             mut trace,
             error,
         }) => {
-            trace.warnings = warnings;
+            f(&mut trace);
             Err(Error::Stopped { step, trace, error })
         }
         Err(e) => Err(e),

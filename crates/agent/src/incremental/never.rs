@@ -9,8 +9,8 @@
 //! `unobserved(A, t)` external for every action `A` (`super::split`, "Why the
 //! externals"), so the grounder instantiates every law over it: its effects, their
 //! inertia through every later step, the conditions that read them. In a logistics
-//! world of N cities that is the N² `blocked(X, Y)` of pairs without a road, nearly all
-//! of the program.
+//! world of N cities that is the N² `blocked(X, Y)` of pairs without a road at every
+//! step (docs/PERFORMANCE.md, "Agent scaling", gives the program sizes).
 //!
 //! So each such rule also yields, in `base`, `aspire_never(exo_block(X, Y)) :- -road(X,
 //! Y), city(X), city(Y).`, and the step part declares the externals only for actions
